@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(TRaX VERSION 0.1.0 LANGUAGES C CXX)
+
+# The TRaX toolchain: trax-cc (clang 19 + an out-of-tree LLVM backend), trax-sim, the runtime.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(TRAX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TRAX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(Threads REQUIRED)
+find_package(LLVM 19.1 REQUIRED CONFIG HINTS /usr/lib/llvm-19/lib/cmake/llvm)
+message(STATUS "LLVM ${LLVM_PACKAGE_VERSION} from ${LLVM_DIR}")
+set(TRAX_LLVM_TOOLS_DIR ${LLVM_TOOLS_BINARY_DIR})
+
+enable_testing()
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The ISA table is the single source of truth; everything that decodes, encodes or prints
+# instructions includes the generated X-macro list.
+set(TRAX_ISA_TABLE ${CMAKE_SOURCE_DIR}/docs/isa.csv)
+set(TRAX_ISAGEN ${CMAKE_SOURCE_DIR}/scripts/isagen.py)
+set(TRAX_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_command(
+  OUTPUT ${TRAX_GENERATED_DIR}/trax/Instructions.inc
+  COMMAND Python3::Interpreter ${TRAX_ISAGEN} --table ${TRAX_ISA_TABLE}
+          --cxx ${TRAX_GENERATED_DIR}/trax/Instructions.inc
+  DEPENDS ${TRAX_ISA_TABLE} ${TRAX_ISAGEN}
+  COMMENT "Generating the instruction list from docs/isa.csv")
+add_custom_target(trax_isa_gen DEPENDS ${TRAX_GENERATED_DIR}/trax/Instructions.inc)
+add_library(trax_isa_headers INTERFACE)
+target_include_directories(trax_isa_headers INTERFACE ${TRAX_GENERATED_DIR})
+add_dependencies(trax_isa_headers trax_isa_gen)
+
+# Components; each directory owns its targets and its tests.
+foreach(dir simulator compiler runtime samples tests bench)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,25 @@
+# lit configuration for the TRaX compiler and tool tests.
+import os
+import lit.formats
+
+config.name = "TRaX"
+config.test_format = lit.formats.ShTest(not lit_config.isWindows)
+config.suffixes = [".ll", ".s", ".c", ".cpp", ".test", ".txt"]
+config.excludes = ["Inputs", "CMakeLists.txt", "lit.cfg.py", "lit.site.cfg.py", "README.txt"]
+config.test_source_root = os.path.dirname(__file__)
+config.test_exec_root = os.path.join(config.trax_obj_root, "tests", "lit")
+
+# Our tools first, then LLVM's (FileCheck, not, count, llc-19 ...).
+config.environment["PATH"] = os.pathsep.join(
+    [config.trax_tools_dir, config.llvm_tools_dir, config.environment.get("PATH", "")])
+config.substitutions.append(("%trax_lib", config.trax_lib_dir))
+config.substitutions.append(("%trax_src", config.trax_src_root))
+config.substitutions.append(("%python", config.python_executable))
+config.substitutions.append(("%shared", os.path.join(os.path.dirname(config.trax_src_root), "shared")))
+if os.path.exists(os.path.join(config.trax_lib_dir, "libTRaX.so")):
+    config.available_features.add("trax-backend")
+    config.substitutions.append(("%llc", "llc -load=%s -mtriple=trax-unknown-elf"
+                                 % os.path.join(config.trax_lib_dir, "libTRaX.so")))
+for tool in ["trax-sim", "trax-cc", "trax-as", "trax-objdump", "trax-ld", "trax-llc"]:
+    if os.path.exists(os.path.join(config.trax_tools_dir, tool)):
+        config.available_features.add(tool)
