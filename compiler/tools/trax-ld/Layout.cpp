@@ -1,0 +1,165 @@
+// Layout: .text at the instruction-memory base; .rodata, .data (with .sdata) and .bss (with
+// COMMON) in the local-store image from address 256 up; debug sections merged by name at
+// address 0; .trax.slots masks ORed together.
+#include "Linker.h"
+
+#include "llvm/ADT/StringSet.h"
+#include "llvm/BinaryFormat/ELF.h"
+#include "llvm/Support/Endian.h"
+#include "llvm/Support/MathExtras.h"
+
+using namespace llvm;
+
+namespace traxld {
+
+namespace {
+
+std::unique_ptr<OutputSection> makeSection(StringRef Name, uint32_t Type, uint32_t Flags) {
+  auto Out = std::make_unique<OutputSection>();
+  Out->Name = Name.str();
+  Out->Type = Type;
+  Out->Flags = Flags;
+  return Out;
+}
+
+// Places the members from Cursor up, honouring each alignment; returns the end address.
+uint64_t place(OutputSection &Out, uint64_t Cursor) {
+  for (InputSection *Member : Out.Members)
+    Out.Alignment = std::max(Out.Alignment, Member->Alignment);
+  Out.Address = alignTo(Cursor, Out.Alignment);
+  uint64_t Address = Out.Address;
+  for (InputSection *Member : Out.Members) {
+    Address = alignTo(Address, Member->Alignment);
+    Member->Output = &Out;
+    Member->OutputOffset = Address - Out.Address;
+    Address += Member->Size;
+  }
+  Out.Size = Address - Out.Address;
+  return Address;
+}
+
+} // namespace
+
+void Linker::layoutSections() {
+  Text = makeSection(".text", ELF::SHT_PROGBITS, ELF::SHF_ALLOC | ELF::SHF_EXECINSTR);
+  Rodata = makeSection(".rodata", ELF::SHT_PROGBITS, ELF::SHF_ALLOC);
+  Data = makeSection(".data", ELF::SHT_PROGBITS, ELF::SHF_ALLOC | ELF::SHF_WRITE);
+  Bss = makeSection(".bss", ELF::SHT_NOBITS, ELF::SHF_ALLOC | ELF::SHF_WRITE);
+  for (ObjectFile *Obj : Objects) {
+    for (auto &Section : Obj->Sections) {
+      if (!Section || Section->Discarded || !Section->Live)
+        continue;
+      switch (Section->Kind) {
+      case OutputKind::Text:
+        Text->Members.push_back(Section.get());
+        break;
+      case OutputKind::Rodata:
+        Rodata->Members.push_back(Section.get());
+        break;
+      case OutputKind::Data:
+        Data->Members.push_back(Section.get());
+        break;
+      case OutputKind::Bss:
+        Bss->Members.push_back(Section.get());
+        break;
+      case OutputKind::Slots:
+        HaveSlots = true;
+        SlotMask |= support::endian::read64le(Section->Contents.data());
+        break;
+      case OutputKind::Debug: {
+        OutputSection *Out = nullptr;
+        for (auto &D : DebugSections)
+          if (D->Name == Section->Name)
+            Out = D.get();
+        if (!Out) {
+          DebugSections.push_back(makeSection(Section->Name, Section->Type, 0));
+          Out = DebugSections.back().get();
+        }
+        Out->Flags |= Section->Flags & (ELF::SHF_MERGE | ELF::SHF_STRINGS);
+        Out->Members.push_back(Section.get());
+        break;
+      }
+      case OutputKind::None:
+        break;
+      }
+    }
+  }
+
+  uint64_t TextEnd = place(*Text, Options.TextBase);
+  if (TextEnd > UINT32_MAX)
+    Diag.error("the .text section (" + Twine(Text->Size) + " bytes) does not fit below 4 GiB");
+  uint64_t Cursor = place(*Rodata, Options.DataBase);
+  Cursor = place(*Data, Cursor);
+  uint64_t DataEnd = Cursor;
+  Cursor = place(*Bss, Cursor);
+  // Tentative definitions go at the end of .bss.
+  for (Symbol *G : GlobalOrder) {
+    if (!G->Common || !G->Definition)
+      continue;
+    Bss->Alignment = std::max(Bss->Alignment, G->CommonAlignment);
+    if (Bss->Members.empty() && Bss->Size == 0)
+      Bss->Address = alignTo(Cursor, G->CommonAlignment);
+    Cursor = alignTo(Cursor, G->CommonAlignment);
+    G->LinkerDefined = true;
+    G->LinkerSection = Bss.get();
+    G->LinkerValue = Cursor;
+    Cursor += G->CommonSize;
+    Bss->Size = Cursor - Bss->Address;
+  }
+  for (auto &D : DebugSections)
+    place(*D, 0);
+
+  if (Cursor > Options.LocalStoreSize)
+    Diag.error("the local-store image (.rodata, .data, .bss: 256 to 0x" +
+               Twine::utohexstr(Cursor) + ") does not fit in the " +
+               Twine(Options.LocalStoreSize) + "-byte local store (--local-store-size)");
+
+  // Symbols the linker provides when a program asks for them (heap start, .bss bounds).
+  auto Provide = [&](StringRef Name, uint64_t Value, OutputSection *Section) {
+    auto It = Globals.find(Name);
+    if (It == Globals.end() || It->second->isDefined())
+      return;
+    It->second->LinkerDefined = true;
+    It->second->LinkerValue = Value;
+    It->second->LinkerSection = Section;
+  };
+  Provide("_edata", DataEnd, Data.get());
+  Provide("__bss_start", Bss->Address, Bss.get());
+  Provide("__bss_end", Bss->Address + Bss->Size, Bss.get());
+  Provide("_end", Cursor, Bss.get());
+}
+
+// An undefined symbol is an error when the entry needs it or a kept section refers to it
+// without a weak reference.
+void Linker::checkUndefined() {
+  auto Entry = Globals.find(Options.Entry);
+  if (!Entry->second->isDefined())
+    Diag.error("entry symbol '" + Options.Entry + "' is not defined (option -e)");
+  llvm::StringSet<> Reported;
+  for (ObjectFile *Obj : Objects) {
+    for (auto &Section : Obj->Sections) {
+      if (!Section || !Section->Output)
+        continue;
+      for (const Relocation &R : Section->Relocations) {
+        const InputSymbol &Sym = Obj->Symbols[R.SymbolIndex];
+        if (!Sym.Global || Sym.Global->isDefined() || Sym.Binding == ELF::STB_WEAK)
+          continue;
+        if (Reported.insert(Sym.Name).second)
+          Diag.error("undefined symbol '" + Sym.Name + "', referenced by " +
+                     location(*Section, R.Offset));
+      }
+    }
+  }
+  if (Entry->second->isDefined()) {
+    const InputSymbol *Def = Entry->second->Definition;
+    if (!Def || !Def->Section || Def->Section->Output != Text.get())
+      Diag.error("entry symbol '" + Options.Entry + "' is not in .text");
+  }
+}
+
+std::string Linker::location(const InputSection &Section, uint32_t Offset) const {
+  return Section.File->Name + ":(" + Section.Name + "+0x" + Twine::utohexstr(Offset).str() +
+         ")";
+}
+
+} // namespace traxld
