@@ -13,3 +13,28 @@ add_library(trax_isa STATIC isa/Isa.cpp isa/Disassembler.cpp)
 target_include_directories(trax_isa PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/isa/include)
 target_link_libraries(trax_isa PUBLIC trax_isa_headers)
 set_target_properties(trax_isa PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Scene loading, BVH and simtrax's global-memory layout (trax_scene).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scene/CMakeLists.txt)
+  add_subdirectory(scene)
+endif()
+
+# The functional simulator: loader, decoder, interpreters, machine; and the program builder.
+add_library(trax_sim STATIC
+  sim/Program.cpp sim/FloatOps.cpp sim/Interpreter.cpp sim/Step.cpp sim/Machine.cpp
+  sim/ProgramBuilder.cpp sim/DemoPrograms.cpp)
+target_include_directories(trax_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
+target_link_libraries(trax_sim PUBLIC trax_isa trax_format trax_memory Threads::Threads)
+
+find_package(CLI11 CONFIG QUIET)
+find_package(nlohmann_json REQUIRED)
+# OpenImageIO's CMake package names /usr/include/opencv4, which Debian does not install
+# without OpenCV: use the library directly.
+find_library(TRAX_OIIO_LIBRARY OpenImageIO REQUIRED)
+find_library(TRAX_OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+add_executable(trax-sim tools/trax-sim/main.cpp tools/trax-sim/Options.cpp
+  tools/trax-sim/ImageOutput.cpp tools/trax-sim/Report.cpp)
+target_link_libraries(trax-sim PRIVATE trax_sim nlohmann_json::nlohmann_json ${TRAX_OIIO_LIBRARY} ${TRAX_OIIO_UTIL_LIBRARY})
+
+add_executable(trax-mkdemo tools/trax-mkdemo/main.cpp)
+target_link_libraries(trax-mkdemo PRIVATE trax_sim)

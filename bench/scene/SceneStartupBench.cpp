@@ -1,0 +1,65 @@
+// Start-up time and global memory of a 1M+ triangle scene (procedural terrain OBJ) when the
+// program reads everything, only the triangles, or only the frame buffer (slot mask).
+#include "ProceduralModels.h"
+#include "trax/scene/SceneMemory.h"
+
+#include <benchmark/benchmark.h>
+
+#include <unistd.h>
+
+using namespace trax;
+using namespace trax::scene;
+
+namespace {
+
+const std::filesystem::path &terrain() {
+  static const std::filesystem::path obj = bench::writeTerrainObj(
+      std::filesystem::temp_directory_path() / ("trax-scene-bench-" + std::to_string(getpid())),
+      724); // 2 * 724^2 = 1,048,352 triangles
+  return obj;
+}
+
+uint64_t bits(std::initializer_list<int> slots) {
+  uint64_t mask = 0;
+  for (int s : slots)
+    mask |= uint64_t(1) << s;
+  return mask;
+}
+
+void startup(benchmark::State &state, std::optional<uint64_t> mask) {
+  SceneOptions options;
+  options.model = terrain();
+  options.width = options.height = 512;
+  options.memoryWords = uint64_t(1) << 29;
+  options.slotsRead = mask;
+  SceneStats stats;
+  uint64_t words = 0;
+  for (auto _ : state) {
+    MemoryImage image;
+    stats = buildSceneMemory(options, image);
+    words = image.size();
+  }
+  state.counters["triangles"] = double(stats.triangles);
+  state.counters["parse_s"] = stats.parseSeconds;
+  state.counters["bvh_s"] = stats.bvhSeconds;
+  state.counters["MiB"] = words * 4.0 / (1 << 20);
+}
+
+void BM_StartupEverything(benchmark::State &state) { startup(state, std::nullopt); }
+void BM_StartupRayCaster(benchmark::State &state) {
+  // A ray caster: BVH, triangles, materials, camera, light; no z-buffer, tables, normals.
+  startup(state, bits({TRAX_XRES, TRAX_YRES, TRAX_START_FB, TRAX_START_SCENE, TRAX_START_MATLS,
+                       TRAX_START_LIGHT}));
+}
+void BM_StartupTrianglesOnly(benchmark::State &state) {
+  startup(state, bits({TRAX_START_FB, TRAX_START_TRIANGLES, TRAX_NUM_TRIANGLES}));
+}
+void BM_StartupFrameBufferOnly(benchmark::State &state) {
+  startup(state, bits({TRAX_XRES, TRAX_YRES, TRAX_START_FB}));
+}
+BENCHMARK(BM_StartupEverything)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_StartupRayCaster)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_StartupTrianglesOnly)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_StartupFrameBufferOnly)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+} // namespace

@@ -1,0 +1,175 @@
+// The fast interpreter: threaded code over pre-decoded records (GCC labels as values), one
+// copy of every handler plus a stack-checked copy for instructions that write sp.
+#include "trax/Format.h"
+#include "trax/sim/FloatOps.h"
+#include "trax/sim/Thread.h"
+
+#include <atomic>
+#include <cstring>
+
+namespace trax::sim {
+
+StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, uint64_t *counts) {
+  static const void *const handlers[2 * NumDecodedOps] = {
+#define TRAX_INSN(ENUM, ...) &&L_##ENUM,
+#include "trax/Instructions.inc"
+#undef TRAX_INSN
+      &&L_Illegal, &&L_NoFeature, &&L_BadTarget, &&L_EndOfText,
+#define TRAX_INSN(ENUM, ...) &&S_##ENUM,
+#include "trax/Instructions.inc"
+#undef TRAX_INSN
+      &&L_Illegal, &&L_NoFeature, &&L_BadTarget, &&L_EndOfText,
+  };
+
+  const DecodedInsn *const code = ctx.code;
+  const DecodedInsn *pc = code + t.pc;
+  uint32_t *const R = t.regs;
+  uint8_t *const L = t.local;
+  uint32_t *const G = ctx.globalMemory;
+  const uint64_t globalWords = ctx.globalWords;
+  const uint32_t localLimit = ctx.localStoreSize - LocalStoreBase;
+  const uint32_t textBytes = 4 * ctx.textWords;
+  uint64_t left = budget;
+  StepResult result = StepResult::Next;
+
+#define DISPATCH()                                                                                 \
+  do {                                                                                             \
+    if (__builtin_expect(left == 0, 0))                                                            \
+      goto out;                                                                                    \
+    --left;                                                                                        \
+    ++counts[pc - code];                                                                           \
+    goto *handlers[pc->handler];                                                                   \
+  } while (0)
+#define RS1 (R[I->rs1])
+#define RS2 (R[I->rs2])
+#define RS3 (R[I->rs3])
+#define IMM (I->imm)
+#define F1 asFloat(RS1)
+#define F2 asFloat(RS2)
+#define WRD(v) (R[I->rd] = static_cast<uint32_t>(v))
+#define WFD(f) WRD(canonical(f))
+#define PC_BYTES (ctx.textBase + 4u * static_cast<uint32_t>(pc - code))
+#define FAULT(kind, addr)                                                                          \
+  do {                                                                                             \
+    t.faultKind = (kind);                                                                          \
+    t.faultAddress = (addr);                                                                       \
+    result = StepResult::Fault;                                                                    \
+    goto out;                                                                                      \
+  } while (0)
+#define BRANCH(cond)                                                                               \
+  do {                                                                                             \
+    if (cond) {                                                                                    \
+      pc += IMM;                                                                                   \
+      DISPATCH();                                                                                  \
+    }                                                                                              \
+  } while (0)
+#define JAL()                                                                                      \
+  do {                                                                                             \
+    WRD(PC_BYTES + 4);                                                                             \
+    pc += IMM;                                                                                     \
+    DISPATCH();                                                                                    \
+  } while (0)
+#define JALR(target)                                                                               \
+  do {                                                                                             \
+    uint32_t target_ = (target), offset_ = target_ - ctx.textBase;                                 \
+    if (__builtin_expect(offset_ >= textBytes || (offset_ & 3), 0))                                \
+      FAULT(FaultKind::JumpOutsideText, target_);                                                  \
+    WRD(PC_BYTES + 4);                                                                             \
+    pc = code + (offset_ >> 2);                                                                    \
+    DISPATCH();                                                                                    \
+  } while (0)
+#define HALT()                                                                                     \
+  do {                                                                                             \
+    result = StepResult::Halt;                                                                     \
+    goto out;                                                                                      \
+  } while (0)
+#define SYNC(body)                                                                                 \
+  do {                                                                                             \
+    result = StepResult::Sync;                                                                     \
+    goto out;                                                                                      \
+  } while (0)
+#define LOAD_LOCAL(T, addr)                                                                        \
+  ({                                                                                               \
+    uint32_t a_ = (addr);                                                                          \
+    if (__builtin_expect(a_ - LocalStoreBase > localLimit - sizeof(T) || (a_ & (sizeof(T) - 1)), 0)) \
+      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);                                \
+    T v_;                                                                                          \
+    std::memcpy(&v_, L + a_, sizeof(T));                                                           \
+    v_;                                                                                            \
+  })
+#define STORE_LOCAL(T, addr, value)                                                                \
+  do {                                                                                             \
+    uint32_t a_ = (addr);                                                                          \
+    if (__builtin_expect(a_ - LocalStoreBase > localLimit - sizeof(T) || (a_ & (sizeof(T) - 1)), 0)) \
+      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);                                \
+    T v_ = (value);                                                                                \
+    std::memcpy(L + a_, &v_, sizeof(T));                                                           \
+  } while (0)
+#define LOAD_GLOBAL(addr)                                                                          \
+  ({                                                                                               \
+    uint32_t a_ = (addr);                                                                          \
+    if (__builtin_expect(a_ >= globalWords, 0))                                                    \
+      FAULT(FaultKind::GlobalOutOfRange, a_);                                                      \
+    std::atomic_ref<uint32_t>(G[a_]).load(std::memory_order_relaxed);                              \
+  })
+#define STORE_GLOBAL(addr, value)                                                                  \
+  do {                                                                                             \
+    uint32_t a_ = (addr);                                                                          \
+    if (__builtin_expect(a_ >= globalWords, 0))                                                    \
+      FAULT(FaultKind::GlobalOutOfRange, a_);                                                      \
+    std::atomic_ref<uint32_t>(G[a_]).store((value), std::memory_order_relaxed);                    \
+  } while (0)
+#define THREAD_ID (t.id)
+#define CORE_ID (t.core)
+#define L2_ID (t.l2)
+#define RAND() randomFloatBits(t.randState)
+#define CLOCK() static_cast<uint32_t>(t.executed + (budget - left) - 1)
+#define PRINT_INT(v) (t.output += formatPrintInt(static_cast<int32_t>(v)))
+#define PRINT_FLOAT(v) (t.output += formatPrintFloat(asFloat(v)))
+#define PRINT(fmt, args)                                                                           \
+  do {                                                                                             \
+    if (!executePrint(t, ctx, (fmt), (args))) {                                                    \
+      result = StepResult::Fault;                                                                  \
+      goto out;                                                                                    \
+    }                                                                                              \
+  } while (0)
+
+  DISPATCH();
+
+#define TRAX_EXEC(ENUM, BODY)                                                                      \
+  L_##ENUM : {                                                                                     \
+    const DecodedInsn *I = pc;                                                                     \
+    BODY                                                                                           \
+  }                                                                                                \
+  ++pc;                                                                                            \
+  DISPATCH();                                                                                      \
+  S_##ENUM : {                                                                                     \
+    const DecodedInsn *I = pc;                                                                     \
+    BODY                                                                                           \
+  }                                                                                                \
+  if (R[2] < ctx.dataEnd || R[2] > ctx.localStoreSize)                                             \
+    FAULT(FaultKind::StackOverflow, R[2]);                                                         \
+  ++pc;                                                                                            \
+  DISPATCH();
+#include "trax/sim/Semantics.def"
+#undef TRAX_EXEC
+
+L_Illegal:
+  FAULT(FaultKind::IllegalInstruction, PC_BYTES);
+L_NoFeature:
+  FAULT(FaultKind::MissingFeature, PC_BYTES);
+L_BadTarget: {
+  const DecodedInsn *I = pc;
+  pc = code + I->imm; // report the branch, not the stand-in record
+  FAULT(FaultKind::JumpOutsideText, I->aux);
+}
+L_EndOfText:
+  FAULT(FaultKind::JumpOutsideText, PC_BYTES);
+
+out:
+  t.pc = static_cast<uint32_t>(pc - code);
+  t.executed += budget - left;
+  return result;
+}
+
+} // namespace trax::sim

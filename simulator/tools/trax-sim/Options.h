@@ -1,0 +1,31 @@
+// trax-sim's command line, in one place so that other components (scene loading) can add
+// their options and memory-image parts cleanly.
+#pragma once
+
+#include "trax/MemoryImage.h"
+#include "trax/sim/Machine.h"
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace trax::simtool {
+
+struct Options {
+  std::string program;
+  std::string output;    // -o: image file, format by extension
+  std::string statsFile; // --stats: JSON
+  uint32_t width = 128, height = 128;
+  sim::ChipConfig chip;
+  bool disassemble = false;
+  bool quiet = false;
+  // Called in order after the frame buffer is allocated and before END_MEMORY is set; this
+  // is where scene parts get built (e.g. by the scene library, from --model etc.).
+  std::vector<std::function<void(MemoryImage &, const sim::Program &)>> imageParts;
+};
+
+// Declares every option on `app`, storing into `options`.
+void addOptions(CLI::App &app, Options &options);
+
+} // namespace trax::simtool

@@ -1,0 +1,83 @@
+// trax-sim: the functional simulator. Exit status: 0 success, 1 the simulated program
+// faulted, 2 usage or input error (bad flag, missing/malformed file, impossible chip).
+#include "ImageOutput.h"
+#include "Options.h"
+#include "Report.h"
+
+#include "trax/isa/Disassembler.h"
+#include "trax/sim/Machine.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+using namespace trax;
+
+namespace {
+
+int disassemble(const sim::Program &p) {
+  for (size_t k = 0; k < p.text.size(); ++k)
+    std::printf("%08x: %08x  %s\n", static_cast<unsigned>(p.textBase + 4 * k), p.text[k],
+                isa::disassemble(p.text[k]).c_str());
+  return 0;
+}
+
+int run(const simtool::Options &o) {
+  sim::Program program = sim::loadProgramFile(o.program);
+  if (o.disassemble)
+    return disassemble(program);
+  MemoryImage image;
+  sim::addFrameBuffer(image, o.width, o.height, o.chip.tms);
+  for (const auto &part : o.imageParts)
+    part(image, program);
+  sim::finishImage(image, o.chip.globalWords);
+  sim::Machine machine(program, o.chip, image);
+  sim::RunResult result = machine.run([](std::string_view bytes) {
+    std::fwrite(bytes.data(), 1, bytes.size(), stdout);
+  });
+  std::fflush(stdout);
+  if (!o.quiet)
+    std::fputs(simtool::summaryText(result, o.chip).c_str(), stderr);
+  if (!o.statsFile.empty()) {
+    std::ofstream js(o.statsFile);
+    js << simtool::statsJson(result, o.chip, o.program).dump(2) << "\n";
+    if (!js)
+      throw std::runtime_error(o.statsFile + ": cannot write statistics");
+  }
+  if (result.fault) {
+    std::fprintf(stderr, "trax-sim: %s\n", result.fault->message.c_str());
+    return 1;
+  }
+  if (!o.output.empty()) {
+    uint32_t fb = image.slot(TRAX_START_FB);
+    std::vector<float> rgb(size_t(o.width) * o.height * 3);
+    for (size_t k = 0; k < rgb.size(); ++k)
+      rgb[k] = std::bit_cast<float>(machine.readGlobal(fb + static_cast<uint32_t>(k)));
+    simtool::writeImage(o.output, o.width, o.height, rgb);
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+  CLI::App app{"trax-sim: runs a TRaX executable on a functional model of the chip"};
+  simtool::Options options;
+  simtool::addOptions(app, options);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError &e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return run(options);
+  } catch (const sim::LoadError &e) {
+    std::fprintf(stderr, "trax-sim: error: %s\n", e.what());
+  } catch (const sim::ConfigError &e) {
+    std::fprintf(stderr, "trax-sim: error: %s\n", e.what());
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "trax-sim: error: %s\n", e.what());
+  }
+  return 2;
+}
