@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 #include <glm/geometric.hpp>
 
+#include <map>
 #include <random>
 
 using namespace trax::scene;
@@ -27,7 +28,7 @@ const std::vector<TrianglePoints> &sphere(int64_t triangles) {
   auto &tris = cache[triangles];
   if (tris.empty()) {
     int rings = static_cast<int>(std::sqrt(triangles / 4.0));
-    tris = tessellatedSphere(rings, 2 * rings);
+    tris = bench::tessellatedSphere(rings, 2 * rings);
   }
   return tris;
 }
