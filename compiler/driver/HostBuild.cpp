@@ -1,0 +1,73 @@
+#include "HostBuild.h"
+
+#include "FrontEnd.h"
+
+#include <llvm/Support/Program.h>
+#include <llvm/Support/raw_ostream.h>
+
+namespace trax::driver {
+
+int buildForHost(const Options &options, const Toolchain &toolchain) {
+  // Same diagnostics as a TRaX build: a program that passes --host also builds
+  // for TRaX.
+  llvm::LLVMContext context;
+  for (const std::string &input : options.inputs) {
+    SourceFacts facts;
+    Options checked = options;
+    checked.stage = Stage::Link;
+    compileSource(checked, toolchain, input, context, facts,
+                  /*syntaxOnly=*/true);
+    if (facts.hadErrors)
+      return 1;
+  }
+  if (options.stage == Stage::SyntaxOnly)
+    return 0;
+
+  std::string clangxx = toolchain.clangExecutable + "++";
+  std::vector<std::string> args = {
+      clangxx, "-std=" + options.standard,
+      "-O" + std::to_string(options.optLevel),
+      // The same arithmetic as TRaX: no contraction, unsigned char, no errno.
+      "-ffp-contract=off", "-funsigned-char", "-fno-math-errno", "-DTRAX=0",
+      "-DTRAX_HOST=1", "-isystem", toolchain.runtimeInclude};
+  if (options.debugInfo)
+    args.push_back("-g");
+  for (const std::string &a : options.frontEndArgs)
+    args.push_back(a);
+  if (options.stage == Stage::Compile)
+    args.push_back("-c");
+  else if (options.stage == Stage::Assembly)
+    args.push_back("-S");
+  for (const std::string &input : options.inputs)
+    args.push_back(input);
+  if (!options.output.empty()) {
+    args.push_back("-o");
+    args.push_back(options.output);
+  }
+  if (options.stage == Stage::Link) {
+    args.push_back("-L" + toolchain.hostLibraryDir);
+    args.push_back("-Wl,-rpath," + toolchain.hostLibraryDir);
+    args.push_back("-ltrax_host");
+    for (const std::string &a : options.linkArgs)
+      args.push_back(a);
+    args.push_back("-lpthread");
+  }
+  std::vector<llvm::StringRef> refs(args.begin(), args.end());
+  if (options.verbose) {
+    llvm::errs() << "trax-cc: host build:";
+    for (const std::string &a : args)
+      llvm::errs() << ' ' << a;
+    llvm::errs() << '\n';
+  }
+  std::string error;
+  int rc =
+      llvm::sys::ExecuteAndWait(clangxx, refs, std::nullopt, {}, 0, 0, &error);
+  if (rc < 0) {
+    llvm::errs() << "trax-cc: error: cannot run '" << clangxx << "': " << error
+                 << "\n";
+    return 1;
+  }
+  return rc == 0 ? 0 : 1;
+}
+
+} // namespace trax::driver

@@ -1,0 +1,163 @@
+#include "Options.h"
+
+#include <cstdio>
+#include <cstring>
+#include <string_view>
+
+namespace trax::driver {
+
+namespace {
+
+const char *helpText =
+    R"(OVERVIEW: trax-cc - the C++ compiler for TRaX (clang 19 front end, LLVM TRaX backend)
+
+USAGE: trax-cc [options] file...
+
+Whole program by default: the sources and the runtime are linked, internalised, inlined and
+optimised together; the result is a TRaX executable for trax-sim.
+
+OPTIONS:
+  -o <file>           Write the output to <file> (default a.out, or <input>.o/.s/.ll/.bc)
+  -c                  Compile only: one LLVM bitcode object per source, linked later by trax-cc
+  -S                  Emit TRaX assembly (with -emit-llvm: LLVM IR text)
+  -emit-llvm          Emit LLVM IR (bitcode with -c, text with -S)
+  -fsyntax-only       Check the sources, emit nothing
+  -O0 -O1 -O2 -O3     Optimisation level (default -O2); -Os and -Oz are -O2
+  -g                  Emit DWARF debug information
+  -I <dir>, -D <m>[=v], -U <m>, -isystem <dir>, -include <file>
+                      As in clang
+  -std=<std>          Language standard (default c++20)
+  -W<warning>, -Werror, -w
+                      Warnings, as in clang; trax-cc's own:
+                      -Wno-trax-mutable-global, -Wno-trax-by-value
+  -mfma               Use the fused multiply-add instructions (ISA feature `fma`; trax-sim --fma)
+  -fapprox-special    Allow approximate reciprocal, square-root reciprocal and divide
+  --host              Build natively for this machine (debugging, reference images): the
+                      program takes trax-sim's options (--width, --height, -o, ...)
+  -v                  Show the steps (sub-commands) trax-cc runs
+  --version           Show the version
+  --help              Show this help
+)";
+
+bool startsWith(std::string_view s, std::string_view prefix) {
+  return s.substr(0, prefix.size()) == prefix;
+}
+
+} // namespace
+
+std::string versionText() {
+  return "trax-cc version 0.1.0 (clang 19 front end, LLVM 19 TRaX "
+         "backend)\nTarget: "
+         "trax-unknown-elf\n";
+}
+
+std::optional<Options> parseOptions(int argc, const char *const *argv,
+                                    int &exitCode) {
+  Options o;
+  exitCode = 1;
+  auto fail = [&](const std::string &message) -> std::optional<Options> {
+    std::fprintf(stderr, "trax-cc: error: %s\n", message.c_str());
+    return std::nullopt;
+  };
+  // Options with a separate or joined value: "-I dir" or "-Idir".
+  for (int i = 1; i < argc; ++i) {
+    std::string_view a = argv[i];
+    auto value = [&](std::string_view flag, std::string &out) -> bool {
+      if (a.size() > flag.size()) {
+        out = std::string(a.substr(flag.size()));
+        return true;
+      }
+      if (i + 1 >= argc)
+        return false;
+      out = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--help" || a == "-help" || a == "-h") {
+      std::fputs(helpText, stdout);
+      exitCode = 0;
+      return std::nullopt;
+    } else if (a == "--version" || a == "-version") {
+      std::fputs(versionText().c_str(), stdout);
+      exitCode = 0;
+      return std::nullopt;
+    } else if (a == "-o") {
+      if (i + 1 >= argc)
+        return fail("argument to '-o' is missing (expected 1 value)");
+      o.output = argv[++i];
+    } else if (a == "-c") {
+      o.stage = Stage::Compile;
+    } else if (a == "-S") {
+      o.stage = Stage::Assembly;
+    } else if (a == "-fsyntax-only") {
+      o.stage = Stage::SyntaxOnly;
+    } else if (a == "-emit-llvm") {
+      o.emitLLVM = true;
+    } else if (startsWith(a, "-O")) {
+      std::string_view level = a.substr(2);
+      if (level.empty() || level == "1")
+        o.optLevel = 1;
+      else if (level == "0" || level == "2" || level == "3")
+        o.optLevel = level[0] - '0';
+      else if (level == "s" || level == "z")
+        o.optLevel = 2;
+      else
+        return fail("invalid optimisation level '" + std::string(a) +
+                    "' (use -O0 to -O3)");
+    } else if (a == "-g" || a == "-g2" || a == "-ggdb") {
+      o.debugInfo = true;
+    } else if (a == "-g0") {
+      o.debugInfo = false;
+    } else if (a == "--host" || a == "-host") {
+      o.host = true;
+    } else if (a == "-v") {
+      o.verbose = true;
+    } else if (a == "-mfma" || a == "-ffma") {
+      o.fma = true;
+    } else if (a == "-mno-fma" || a == "-fno-fma") {
+      o.fma = false;
+    } else if (a == "-fapprox-special") {
+      o.approxSpecial = true;
+    } else if (a == "-fno-approx-special") {
+      o.approxSpecial = false;
+    } else if (startsWith(a, "-std=")) {
+      o.standard = std::string(a.substr(5));
+    } else if (a == "-Wno-trax-mutable-global") {
+      o.warnMutableGlobals = false;
+    } else if (a == "-Wno-trax-by-value") {
+      o.warnByValue = false;
+    } else if (a == "-Wtrax-mutable-global" || a == "-Wtrax-by-value") {
+      // on by default
+    } else if (startsWith(a, "-W") || a == "-w" || a == "-pedantic" ||
+               a == "-Werror") {
+      o.frontEndArgs.emplace_back(a);
+    } else if (startsWith(a, "-I") || startsWith(a, "-D") ||
+               startsWith(a, "-U")) {
+      std::string flag(a.substr(0, 2));
+      if (!value(flag, v))
+        return fail("argument to '" + flag + "' is missing (expected 1 value)");
+      o.frontEndArgs.push_back(flag + v);
+    } else if (a == "-isystem" || a == "-include") {
+      if (i + 1 >= argc)
+        return fail("argument to '" + std::string(a) +
+                    "' is missing (expected 1 value)");
+      o.frontEndArgs.emplace_back(a);
+      o.frontEndArgs.emplace_back(argv[++i]);
+    } else if (startsWith(a, "-l") || startsWith(a, "-L")) {
+      o.linkArgs.emplace_back(a);
+    } else if (a == "-" || (!a.empty() && a[0] != '-')) {
+      o.inputs.emplace_back(a);
+    } else {
+      return fail("unknown argument: '" + std::string(a) +
+                  "' (see trax-cc --help)");
+    }
+  }
+  if (o.inputs.empty())
+    return fail("no input files");
+  if (!o.output.empty() && o.inputs.size() > 1 && o.stage != Stage::Link &&
+      o.stage != Stage::SyntaxOnly)
+    return fail("cannot specify -o when generating multiple output files");
+  return o;
+}
+
+} // namespace trax::driver

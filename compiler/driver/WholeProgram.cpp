@@ -1,0 +1,133 @@
+#include "WholeProgram.h"
+
+#include <llvm/IR/Constants.h>
+#include <llvm/IR/IRBuilder.h>
+#include <llvm/IRReader/IRReader.h>
+#include <llvm/Linker/Linker.h>
+#include <llvm/Support/SourceMgr.h>
+#include <llvm/Support/raw_ostream.h>
+#include <llvm/Transforms/Utils/ModuleUtils.h>
+
+#include <algorithm>
+
+namespace trax::driver {
+
+namespace {
+
+// Called by the backend for large memory operations, so they must survive
+// internalisation.
+bool isRuntimeEntry(llvm::StringRef name) {
+  return name == "_start" || name == "memcpy" || name == "memset" ||
+         name == "memmove";
+}
+
+// Every thread has its own copy of the globals, so every thread runs the
+// constructors: call them at the start of _start, in priority order.
+void runConstructorsFromStart(llvm::Module &module) {
+  llvm::GlobalVariable *ctors = module.getGlobalVariable("llvm.global_ctors");
+  llvm::Function *start = module.getFunction("_start");
+  if (!ctors || !start || start->isDeclaration())
+    return;
+  std::vector<std::pair<uint64_t, llvm::Function *>> calls;
+  if (auto *list =
+          llvm::dyn_cast<llvm::ConstantArray>(ctors->getInitializer())) {
+    for (llvm::Value *entry : list->operands()) {
+      auto *fields = llvm::cast<llvm::ConstantStruct>(entry);
+      auto *priority = llvm::cast<llvm::ConstantInt>(fields->getOperand(0));
+      if (auto *f = llvm::dyn_cast<llvm::Function>(
+              fields->getOperand(1)->stripPointerCasts()))
+        calls.emplace_back(priority->getZExtValue(), f);
+    }
+  }
+  std::stable_sort(
+      calls.begin(), calls.end(),
+      [](const auto &a, const auto &b) { return a.first < b.first; });
+  llvm::IRBuilder<> builder(&*start->getEntryBlock().getFirstInsertionPt());
+  for (auto &[priority, f] : calls)
+    builder.CreateCall(f);
+  ctors->eraseFromParent();
+}
+
+} // namespace
+
+std::unique_ptr<llvm::Module>
+linkProgram(std::vector<std::unique_ptr<llvm::Module>> units,
+            const std::string &runtimePath,
+            const std::vector<std::string> &inputNames, bool traxMainReported) {
+  std::unique_ptr<llvm::Module> program = std::move(units.front());
+  llvm::Linker linker(*program);
+  for (size_t i = 1; i < units.size(); ++i) {
+    if (linker.linkInModule(std::move(units[i]))) {
+      llvm::errs() << "trax-cc: error: cannot link '" << inputNames[i]
+                   << "' into the program\n";
+      return nullptr;
+    }
+  }
+  llvm::Function *main = program->getFunction("trax_main");
+  if (!main || main->isDeclaration()) {
+    // A definition with C++ linkage (no trax.hpp included) is accepted too.
+    if (llvm::Function *mangled = program->getFunction("_Z9trax_mainv");
+        mangled && !mangled->isDeclaration()) {
+      if (main)
+        main->replaceAllUsesWith(mangled), main->eraseFromParent();
+      mangled->setName("trax_main");
+    } else {
+      if (!traxMainReported) {
+        llvm::errs() << "trax-cc: error: no 'trax_main' function in";
+        for (const std::string &n : inputNames)
+          llvm::errs() << " '" << n << "'";
+        llvm::errs() << ": every TRaX thread starts at 'void trax_main()'\n";
+      }
+      return nullptr;
+    }
+  }
+
+  llvm::SMDiagnostic diagnostic;
+  std::unique_ptr<llvm::Module> runtime =
+      llvm::parseIRFile(runtimePath, diagnostic, program->getContext());
+  if (!runtime) {
+    llvm::errs() << "trax-cc: error: cannot read the runtime '" << runtimePath
+                 << "': " << diagnostic.getMessage() << "\n";
+    return nullptr;
+  }
+  // Only what the program uses comes in, plus the entry and the backend's
+  // helpers.
+  auto *voidFn = llvm::FunctionType::get(
+      llvm::Type::getVoidTy(program->getContext()), false);
+  program->getOrInsertFunction("_start", voidFn);
+  for (llvm::Function &f : *runtime)
+    if (!f.isDeclaration() && isRuntimeEntry(f.getName()))
+      program->getOrInsertFunction(f.getName(), f.getFunctionType());
+  if (linker.linkInModule(std::move(runtime), llvm::Linker::LinkOnlyNeeded)) {
+    llvm::errs() << "trax-cc: error: cannot link the runtime '" << runtimePath
+                 << "'\n";
+    return nullptr;
+  }
+  runConstructorsFromStart(*program);
+  return program;
+}
+
+void prepareForWholeProgramOptimisation(llvm::Module &module,
+                                        bool inlineEverything) {
+  for (llvm::GlobalValue &g : module.global_values()) {
+    if (g.isDeclaration() || g.hasLocalLinkage() ||
+        g.getName().starts_with("llvm."))
+      continue;
+    if (isRuntimeEntry(g.getName()))
+      continue;
+    g.setLinkage(llvm::GlobalValue::InternalLinkage);
+    g.setVisibility(llvm::GlobalValue::DefaultVisibility);
+    if (auto *object = llvm::dyn_cast<llvm::GlobalObject>(&g))
+      object->setComdat(nullptr);
+  }
+  if (!inlineEverything)
+    return;
+  for (llvm::Function &f : module) {
+    if (f.isDeclaration() || isRuntimeEntry(f.getName()) ||
+        f.hasFnAttribute(llvm::Attribute::NoInline))
+      continue;
+    f.addFnAttr(llvm::Attribute::AlwaysInline);
+  }
+}
+
+} // namespace trax::driver

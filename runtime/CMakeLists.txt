@@ -1,0 +1,46 @@
+# The TRaX runtime: trax.hpp (header-only API), the runtime bitcode that trax-cc links into
+# every program (libtrax_rt.bc: start-up code, memcpy/memset, math), and the --host runtime
+# (libtrax_host.so) that `trax-cc --host` programs link.
+set(trax_runtime_sources lib/start.cpp lib/memory.cpp lib/math.cpp)
+file(GLOB_RECURSE trax_runtime_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/*)
+
+# Bitcode, compiled by trax-cc itself (the same rules and target as user code).
+if(TARGET trax-cc)
+  set(trax_rt_bc ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/trax/libtrax_rt.bc)
+  set(trax_rt_parts)
+  foreach(src ${trax_runtime_sources})
+    get_filename_component(name ${src} NAME_WE)
+    set(part ${CMAKE_CURRENT_BINARY_DIR}/bitcode/${name}.bc)
+    add_custom_command(OUTPUT ${part}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/bitcode
+      COMMAND trax-cc -c -emit-llvm -O2 ${CMAKE_CURRENT_SOURCE_DIR}/${src} -o ${part}
+      DEPENDS trax-cc ${CMAKE_CURRENT_SOURCE_DIR}/${src} ${trax_runtime_headers}
+      COMMENT "Compiling the TRaX runtime: ${src}")
+    list(APPEND trax_rt_parts ${part})
+  endforeach()
+  add_custom_command(OUTPUT ${trax_rt_bc}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/trax
+    COMMAND ${LLVM_TOOLS_BINARY_DIR}/llvm-link -o ${trax_rt_bc} ${trax_rt_parts}
+    DEPENDS ${trax_rt_parts}
+    COMMENT "Linking the TRaX runtime bitcode")
+  add_custom_target(trax_runtime ALL DEPENDS ${trax_rt_bc})
+  install(FILES ${trax_rt_bc} DESTINATION lib/trax)
+endif()
+
+# --host: the same API on host threads, sharing the simulator's memory image and formatter.
+find_package(CLI11 REQUIRED CONFIG)
+# Debian 12's OpenImageIO CMake package names a missing OpenCV include directory: link the
+# libraries directly.
+find_library(TRAX_OIIO_LIBRARY OpenImageIO REQUIRED)
+find_library(TRAX_OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+add_library(trax_host SHARED
+  host/HostMachine.cpp host/HostMain.cpp host/FrameBufferImage.cpp lib/math.cpp)
+target_include_directories(trax_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(trax_host PRIVATE TRAX_HOST=1)
+# The host must round like TRaX: every operation once, no contraction into FMA.
+target_compile_options(trax_host PRIVATE -ffp-contract=off -fno-math-errno)
+target_link_libraries(trax_host PRIVATE trax_format trax_memory CLI11::CLI11
+  ${TRAX_OIIO_LIBRARY} ${TRAX_OIIO_UTIL_LIBRARY} Threads::Threads)
+
+install(DIRECTORY include/ DESTINATION include/trax-runtime)
+install(TARGETS trax_host LIBRARY DESTINATION lib)

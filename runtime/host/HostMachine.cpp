@@ -1,0 +1,249 @@
+// Host threads standing in for TRaX threads: ids, global registers, barrier,
+// semaphores, per-thread random numbers and per-thread output buffers (flushed
+// in thread-id order, as trax-sim does at its synchronisation points).
+#include "HostMachine.h"
+
+#include "trax/Format.h"
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#define TRAX_ALWAYS_INLINE inline
+#include "trax/host.hpp"
+
+namespace trax::host {
+
+uint32_t *memory = nullptr;
+uint32_t memoryWords = 0;
+
+namespace {
+
+struct ThreadState {
+  int id = 0;
+  uint32_t random = 0;
+  unsigned instructions = 0;
+  std::string output;
+};
+
+thread_local ThreadState *self = nullptr;
+
+struct Machine {
+  MachineOptions options;
+  std::vector<std::unique_ptr<ThreadState>> threads;
+  std::unique_ptr<std::atomic<int>[]> registers;
+
+  std::mutex syncMutex;
+  std::condition_variable syncChanged;
+  int running = 0;          // threads that have not halted
+  int waitingAtBarrier = 0; // threads inside barrier()
+  uint64_t barrierGeneration = 0;
+  std::vector<bool> semaphoreTaken;
+
+  // Writes every thread's buffered output in thread-id order (caller holds
+  // syncMutex).
+  void flushOutput() {
+    for (auto &t : threads) {
+      if (!t->output.empty()) {
+        std::fwrite(t->output.data(), 1, t->output.size(), stdout);
+        t->output.clear();
+      }
+    }
+    std::fflush(stdout);
+  }
+  // Releases the waiting threads when every running thread is at the barrier.
+  void releaseBarrierIfComplete() {
+    if (waitingAtBarrier > 0 && waitingAtBarrier == running) {
+      flushOutput();
+      waitingAtBarrier = 0;
+      ++barrierGeneration;
+      syncChanged.notify_all();
+    }
+  }
+};
+
+Machine *machine = nullptr;
+
+ThreadState &current() {
+  if (!self) {
+    std::fprintf(
+        stderr,
+        "trax-host: a TRaX operation was called outside a TRaX thread\n");
+    std::exit(1);
+  }
+  return *self;
+}
+
+std::atomic<int> &globalRegister(int reg) {
+  if (reg < 0 || reg >= machine->options.numGlobals)
+    fault("global register number out of range", reg);
+  return machine->registers[reg];
+}
+
+} // namespace
+
+[[noreturn]] void fault(const char *what, int64_t address) {
+  int id = self ? self->id : -1;
+  std::fprintf(stderr, "trax-host: thread %d: %s: address %lld (0x%llx)\n", id,
+               what, static_cast<long long>(address),
+               static_cast<unsigned long long>(address));
+  std::fflush(stdout);
+  std::_Exit(1);
+}
+
+int threadId() { return current().id; }
+int coreId() { return current().id / machine->options.tps; }
+int l2Id() { return coreId() / machine->options.tmsPerL2; }
+
+// The same generator as trax-sim's `rand` (docs/isa.md "Thread information").
+float rand() {
+  ThreadState &t = current();
+  uint32_t x = t.random;
+  x ^= x << 13;
+  x ^= x >> 17;
+  x ^= x << 5;
+  t.random = x;
+  return static_cast<float>(x >> 8) * (1.0f / 16777216.0f);
+}
+
+unsigned clock() { return ++current().instructions; }
+
+int atomicAdd(int reg, int delta) {
+  return globalRegister(reg).fetch_add(delta);
+}
+int incReset(int reg, int limit) {
+  std::atomic<int> &r = globalRegister(reg);
+  int old = r.load();
+  int next;
+  do {
+    next = static_cast<uint32_t>(old) + 1 == static_cast<uint32_t>(limit)
+               ? 0
+               : old + 1;
+  } while (!r.compare_exchange_weak(old, next));
+  return old;
+}
+int regRead(int reg) { return globalRegister(reg).load(); }
+void regSet(int reg, int value) { globalRegister(reg).store(value); }
+
+void barrier() {
+  current();
+  std::unique_lock lock(machine->syncMutex);
+  uint64_t generation = machine->barrierGeneration;
+  ++machine->waitingAtBarrier;
+  machine->releaseBarrierIfComplete();
+  machine->syncChanged.wait(
+      lock, [&] { return machine->barrierGeneration != generation; });
+}
+
+void semAcquire(int sem) {
+  if (sem < 0 || sem >= machine->options.numGlobals)
+    fault("semaphore number out of range", sem);
+  std::unique_lock lock(machine->syncMutex);
+  machine->syncChanged.wait(lock,
+                            [&] { return !machine->semaphoreTaken[sem]; });
+  machine->semaphoreTaken[sem] = true;
+}
+
+void semRelease(int sem) {
+  if (sem < 0 || sem >= machine->options.numGlobals)
+    fault("semaphore number out of range", sem);
+  std::lock_guard lock(machine->syncMutex);
+  if (!machine->semaphoreTaken[sem])
+    fault("release of a semaphore that is not held", sem);
+  machine->semaphoreTaken[sem] = false;
+  machine->syncChanged.notify_all();
+}
+
+void printInt(int value) { current().output += formatPrintInt(value); }
+void printFloat(float value) { current().output += formatPrintFloat(value); }
+
+void print(const char *format, const uint32_t *words, int count,
+           const char *const *strings) {
+  ThreadState &t = current();
+  try {
+    t.output += formatPrint(
+        format,
+        [&](uint32_t index) -> uint32_t {
+          if (index >= static_cast<uint32_t>(count))
+            throw FormatError("printf: the format string has more conversions "
+                              "than arguments");
+          return words[index];
+        },
+        [&](uint32_t index) -> std::string {
+          if (index >= static_cast<uint32_t>(count) || !strings[index])
+            throw FormatError("printf: %s argument is not a string");
+          return strings[index];
+        });
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "trax-host: thread %d: %s (format \"%s\")\n", t.id,
+                 e.what(), format);
+    std::_Exit(1);
+  }
+}
+
+float rsqrt(float x) {
+  // Correctly rounded like TRaX's frsqrt: the double result is within 2^-53
+  // relative of the true value, so rounding it to float is wrong only next to a
+  // float midpoint; fix those.
+  double r = 1.0 / __builtin_sqrt(static_cast<double>(x));
+  float f = static_cast<float>(r);
+  if (!(x > 0.0f) || __builtin_isinf(x))
+    return f;
+  // Compare the candidates' neighbours exactly: minimise |1 - c^2 x| with long
+  // double.
+  float best = f;
+  long double bestError =
+      __builtin_fabsl(1.0L - static_cast<long double>(f) * f * x);
+  for (float c : {__builtin_nextafterf(f, 0.0f),
+                  __builtin_nextafterf(f, __builtin_inff())}) {
+    long double e = __builtin_fabsl(1.0L - static_cast<long double>(c) * c * x);
+    if (e < bestError) {
+      best = c;
+      bestError = e;
+    }
+  }
+  return best;
+}
+
+void runThreads(const MachineOptions &options, void (*entry)()) {
+  Machine m;
+  m.options = options;
+  int count = options.tms * options.tps;
+  m.registers = std::make_unique<std::atomic<int>[]>(options.numGlobals);
+  m.semaphoreTaken.assign(options.numGlobals, false);
+  m.running = count;
+  for (int i = 0; i < count; ++i) {
+    auto t = std::make_unique<ThreadState>();
+    t->id = i;
+    // xorshift must not start at 0; the seed and id are mixed as trax-sim mixes
+    // them.
+    t->random = (options.seed * 0x9e3779b9u) ^
+                (static_cast<uint32_t>(i) * 0x85ebca6bu) ^ 0x6d2b79f5u;
+    m.threads.push_back(std::move(t));
+  }
+  machine = &m;
+  std::vector<std::thread> workers;
+  workers.reserve(count);
+  for (int i = 0; i < count; ++i) {
+    workers.emplace_back([&m, i, entry] {
+      self = m.threads[i].get();
+      entry();
+      std::lock_guard lock(m.syncMutex);
+      --m.running; // a halted thread no longer counts for barriers
+      m.releaseBarrierIfComplete();
+    });
+  }
+  for (auto &w : workers)
+    w.join();
+  m.flushOutput();
+  machine = nullptr;
+}
+
+} // namespace trax::host
