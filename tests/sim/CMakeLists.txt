@@ -1,3 +1,3 @@
-add_executable(trax-sim-tests FormatTest.cpp SemanticsTest.cpp SpecialFunctionsTest.cpp)
+add_executable(trax-sim-tests FormatTest.cpp SemanticsTest.cpp SpecialFunctionsTest.cpp SyncTest.cpp FaultTest.cpp)
 target_link_libraries(trax-sim-tests PRIVATE trax_sim GTest::gtest_main)
 gtest_discover_tests(trax-sim-tests DISCOVERY_TIMEOUT 60)
