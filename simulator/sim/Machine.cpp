@@ -93,6 +93,9 @@ void addFrameBuffer(MemoryImage &image, uint32_t width, uint32_t height, uint32_
 }
 
 void finishImage(MemoryImage &image, uint64_t globalWords) {
+  // The scene loader sets both itself (its free-memory queue words follow END_MEMORY).
+  if (image.slot(TRAX_END_MEMORY) != 0)
+    return;
   image.setSlot(TRAX_END_MEMORY, image.size());
   image.setSlot(TRAX_MEM_SIZE, static_cast<uint32_t>(std::min<uint64_t>(globalWords, 0xffffffffu)));
 }

@@ -57,6 +57,20 @@ public:
     uint32_t frame = image_.allocate("frame buffer",
                                      static_cast<uint32_t>(pixels() * 3));
     image_.setSlot(TRAX_START_FB, frame);
+    return writeParts();
+  }
+
+  // Everything after the frame buffer, which the caller has allocated already.
+  SceneStats addParts() {
+    checkFilesGiven();
+    if (image_.slot(TRAX_START_FB) == 0 || image_.parts().empty())
+      throw SceneError("internal: addSceneParts needs the frame buffer allocated first");
+    writeHeaderValues();
+    return writeParts();
+  }
+
+private:
+  SceneStats writeParts() {
     writeZBuffer();
     if (options_.model && needs_.model())
       writeModel();
@@ -69,7 +83,6 @@ public:
     return stats_;
   }
 
-private:
   uint64_t pixels() const { return uint64_t(options_.width) * options_.height; }
 
   // A program that reads a part needs the file it comes from; without a slot mask the part
@@ -410,6 +423,13 @@ private:
 SceneStats buildSceneMemory(const SceneOptions &options, MemoryImage &image) {
   auto start = Clock::now();
   SceneStats stats = LayoutWriter(options, image).write();
+  stats.layoutSeconds = secondsSince(start) - stats.parseSeconds - stats.bvhSeconds;
+  return stats;
+}
+
+SceneStats addSceneParts(const SceneOptions &options, MemoryImage &image) {
+  auto start = Clock::now();
+  SceneStats stats = LayoutWriter(options, image).addParts();
   stats.layoutSeconds = secondsSince(start) - stats.parseSeconds - stats.bvhSeconds;
   return stats;
 }

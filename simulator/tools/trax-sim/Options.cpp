@@ -1,4 +1,5 @@
 #include "Options.h"
+#include "SceneCli.h"
 
 namespace trax::simtool {
 
@@ -34,6 +35,7 @@ void addOptions(CLI::App &app, Options &o) {
   app.add_option("--stats", o.statsFile, "write the run statistics as JSON to this file");
   app.add_flag("--disassemble", o.disassemble, "print the decoded program and exit");
   app.add_flag("-q,--quiet", o.quiet, "no summary on stderr");
+  addSceneOptions(app, o);
 }
 
 } // namespace trax::simtool

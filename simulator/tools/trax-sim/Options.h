@@ -20,6 +20,7 @@ struct Options {
   sim::ChipConfig chip;
   bool disassemble = false;
   bool quiet = false;
+  bool explainLayout = false; // --explain-layout (SceneCli.cpp): print the parts, then exit
   // Called in order after the frame buffer is allocated and before END_MEMORY is set; this
   // is where scene parts get built (e.g. by the scene library, from --model etc.).
   std::vector<std::function<void(MemoryImage &, const sim::Program &)>> imageParts;

@@ -5,6 +5,7 @@
 #include "Report.h"
 
 #include "trax/isa/Disassembler.h"
+#include "trax/scene/SceneMemory.h"
 #include "trax/sim/Machine.h"
 
 #include <cstdio>
@@ -31,6 +32,10 @@ int run(const simtool::Options &o) {
   for (const auto &part : o.imageParts)
     part(image, program);
   sim::finishImage(image, o.chip.globalWords);
+  if (o.explainLayout) {
+    scene::explainLayout(image, std::cout);
+    return 0;
+  }
   sim::Machine machine(program, o.chip, image);
   sim::RunResult result = machine.run([](std::string_view bytes) {
     std::fwrite(bytes.data(), 1, bytes.size(), stdout);

@@ -39,6 +39,10 @@ struct SceneStats {
 // larger than options.memoryWords.
 SceneStats buildSceneMemory(const SceneOptions &options, MemoryImage &image);
 
+// The same, for a caller that has set the header and allocated the frame buffer itself
+// (trax-sim's sim::addFrameBuffer): builds every later part, END_MEMORY and MEM_SIZE.
+SceneStats addSceneParts(const SceneOptions &options, MemoryImage &image);
+
 // trax-sim --explain-layout: one line per part, built or skipped, address and size.
 void explainLayout(const MemoryImage &image, std::ostream &out);
 
