@@ -2,6 +2,7 @@
 
 #include "trax/slots.h"
 
+#include <bit>
 #include <cmath>
 
 namespace trax::sim {
@@ -81,7 +82,12 @@ NativeMandelbrot mandelbrotNative(uint32_t width, uint32_t height, uint32_t maxI
   r.rgb.assign(size_t(width) * height * 3, 0.0f);
   const float iw = 1.0f / static_cast<float>(width), ih = 1.0f / static_cast<float>(height);
   const float invMax = 1.0f / static_cast<float>(maxIterations);
-  uint64_t count = threads * (18 + 2 + 3); // set-up (lf/li expand to 1-2 words), last ginc+bge+halt
+  auto li = [](float f) { return ProgramBuilder::liLength(std::bit_cast<uint32_t>(f)); };
+  // Per thread: the set-up (6 words, then the constants), and the final ginc, bge, halt.
+  uint64_t setup = 6 + li(3.0f) + li(-2.0f) + li(2.4f) + li(-1.2f) + li(4.0f) +
+                   ProgramBuilder::liLength(maxIterations) + li(2.0f) +
+                   li(1.0f / static_cast<float>(maxIterations));
+  uint64_t count = threads * (setup + 3);
   const uint32_t n = width * height;
   for (uint32_t p = 0; p < n; ++p) {
     uint32_t x = p % width, y = p / width;

@@ -48,6 +48,13 @@ void ProgramBuilder::li(unsigned rd, uint32_t value) {
     i(isa::Op::ADDI, rd, rd, static_cast<int32_t>(value & 0xfff));
 }
 
+unsigned ProgramBuilder::liLength(uint32_t value) {
+  int32_t v = static_cast<int32_t>(value);
+  if (v >= isa::minImm(isa::Format::I) && v <= isa::maxImm(isa::Format::I))
+    return 1;
+  return (value & 0xfff) ? 2 : 1;
+}
+
 void ProgramBuilder::lf(unsigned rd, float value) { li(rd, std::bit_cast<uint32_t>(value)); }
 
 uint32_t ProgramBuilder::data(std::span<const uint8_t> bytes, uint32_t align) {

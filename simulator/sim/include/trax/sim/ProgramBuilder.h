@@ -51,6 +51,8 @@ public:
   // Pseudo-instructions of docs/isa.md: li (lui + addi), a float constant, mv.
   void li(unsigned rd, uint32_t value);
   void lf(unsigned rd, float value);
+  // How many words li(rd, value) emits.
+  static unsigned liLength(uint32_t value);
   void mv(unsigned rd, unsigned rs) { i(isa::Op::ADDI, rd, rs, 0); }
   void halt() { op0(isa::Op::HALT); }
   // A raw word in .text (for illegal-instruction tests).
