@@ -1,0 +1,132 @@
+//===-- TRaXFrameLowering.cpp - TRaX stack frames -------------------------===//
+
+#include "TRaXFrameLowering.h"
+#include "TRaX.h"
+#include "TRaXInstrInfo.h"
+#include "TRaXSubtarget.h"
+#include "llvm/CodeGen/MachineFrameInfo.h"
+#include "llvm/CodeGen/MachineFunction.h"
+#include "llvm/CodeGen/MachineInstrBuilder.h"
+#include "llvm/CodeGen/MachineRegisterInfo.h"
+#include "llvm/CodeGen/RegisterScavenging.h"
+#include "llvm/CodeGen/TargetRegisterInfo.h"
+#include "llvm/Target/TargetMachine.h"
+#include "llvm/Target/TargetOptions.h"
+
+using namespace llvm;
+
+bool TRaXFrameLowering::hasFP(const MachineFunction &MF) const {
+  const MachineFrameInfo &MFI = MF.getFrameInfo();
+  return MF.getTarget().Options.DisableFramePointerElim(MF) ||
+         MFI.hasVarSizedObjects() || MFI.isFrameAddressTaken();
+}
+
+// Without variable-sized objects, the outgoing-argument area is part of the frame and
+// sp does not move around calls.
+bool TRaXFrameLowering::hasReservedCallFrame(const MachineFunction &MF) const {
+  return !MF.getFrameInfo().hasVarSizedObjects();
+}
+
+MachineBasicBlock::iterator TRaXFrameLowering::eliminateCallFramePseudoInstr(
+    MachineFunction &MF, MachineBasicBlock &MBB,
+    MachineBasicBlock::iterator I) const {
+  if (!hasReservedCallFrame(MF)) {
+    int64_t Amount = I->getOperand(0).getImm();
+    if (Amount != 0) {
+      Amount = alignTo(Amount, getStackAlign());
+      if (I->getOpcode() == TRaX::ADJCALLSTACKDOWN)
+        Amount = -Amount;
+      STI.getInstrInfo()->adjustReg(MBB, I, I->getDebugLoc(), TRaX::R2,
+                                    TRaX::R2, Amount, MachineInstr::NoFlags);
+    }
+  }
+  return MBB.erase(I);
+}
+
+uint64_t TRaXFrameLowering::frameSize(const MachineFunction &MF) const {
+  const MachineFrameInfo &MFI = MF.getFrameInfo();
+  uint64_t Size = MFI.getStackSize();
+  return alignTo(Size, getStackAlign());
+}
+
+void TRaXFrameLowering::emitPrologue(MachineFunction &MF,
+                                     MachineBasicBlock &MBB) const {
+  MachineFrameInfo &MFI = MF.getFrameInfo();
+  const TRaXInstrInfo &TII = *STI.getInstrInfo();
+  MachineBasicBlock::iterator MBBI = MBB.begin();
+  DebugLoc DL;
+
+  uint64_t StackSize = frameSize(MF);
+  MFI.setStackSize(StackSize);
+  if (StackSize == 0 && !hasFP(MF))
+    return;
+
+  TII.adjustReg(MBB, MBBI, DL, TRaX::R2, TRaX::R2, -int64_t(StackSize),
+                MachineInstr::FrameSetup);
+
+  if (hasFP(MF)) {
+    // fp = incoming sp, after the callee-saved stores (which save the caller's fp).
+    std::advance(MBBI, MFI.getCalleeSavedInfo().size());
+    TII.adjustReg(MBB, MBBI, DL, TRaX::R3, TRaX::R2, int64_t(StackSize),
+                  MachineInstr::FrameSetup);
+  }
+}
+
+void TRaXFrameLowering::emitEpilogue(MachineFunction &MF,
+                                     MachineBasicBlock &MBB) const {
+  MachineFrameInfo &MFI = MF.getFrameInfo();
+  const TRaXInstrInfo &TII = *STI.getInstrInfo();
+  MachineBasicBlock::iterator MBBI = MBB.getFirstTerminator();
+  DebugLoc DL = MBBI != MBB.end() ? MBBI->getDebugLoc() : DebugLoc();
+
+  uint64_t StackSize = frameSize(MF);
+  if (StackSize == 0 && !hasFP(MF))
+    return;
+
+  if (MFI.hasVarSizedObjects()) {
+    // sp moved: recover it from fp before the callee-saved loads use it.
+    MachineBasicBlock::iterator FirstRestore = MBBI;
+    std::advance(FirstRestore, -int(MFI.getCalleeSavedInfo().size()));
+    TII.adjustReg(MBB, FirstRestore, DL, TRaX::R2, TRaX::R3, -int64_t(StackSize),
+                  MachineInstr::FrameDestroy);
+  }
+  TII.adjustReg(MBB, MBBI, DL, TRaX::R2, TRaX::R2, int64_t(StackSize),
+                MachineInstr::FrameDestroy);
+}
+
+StackOffset TRaXFrameLowering::getFrameIndexReference(const MachineFunction &MF,
+                                                      int FI,
+                                                      Register &FrameReg) const {
+  const MachineFrameInfo &MFI = MF.getFrameInfo();
+  // Object offsets are relative to the incoming sp (= fp).
+  int64_t Offset = MFI.getObjectOffset(FI) - getOffsetOfLocalArea() +
+                   MFI.getOffsetAdjustment();
+  if (hasFP(MF) && MFI.hasVarSizedObjects()) {
+    FrameReg = TRaX::R3;
+    return StackOffset::getFixed(Offset);
+  }
+  FrameReg = TRaX::R2;
+  return StackOffset::getFixed(Offset + int64_t(frameSize(MF)));
+}
+
+void TRaXFrameLowering::determineCalleeSaves(MachineFunction &MF,
+                                             BitVector &SavedRegs,
+                                             RegScavenger *RS) const {
+  TargetFrameLowering::determineCalleeSaves(MF, SavedRegs, RS);
+  if (hasFP(MF))
+    SavedRegs.set(TRaX::R3);
+}
+
+// A frame whose far end the 14-bit offset cannot reach may need a scratch register
+// anywhere; give the scavenger an emergency slot near sp.
+void TRaXFrameLowering::processFunctionBeforeFrameFinalized(
+    MachineFunction &MF, RegScavenger *RS) const {
+  MachineFrameInfo &MFI = MF.getFrameInfo();
+  if (!RS || isInt<13>(MFI.estimateStackSize(MF)))
+    return;
+  const TargetRegisterInfo &TRI = *MF.getSubtarget().getRegisterInfo();
+  const TargetRegisterClass &RC = TRaX::GPRRegClass;
+  int FI = MFI.CreateStackObject(TRI.getSpillSize(RC), TRI.getSpillAlign(RC),
+                                 false);
+  RS->addScavengingFrameIndex(FI);
+}

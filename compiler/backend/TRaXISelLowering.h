@@ -1,0 +1,108 @@
+//===-- TRaXISelLowering.h - TRaX DAG lowering ------------------*- C++ -*-===//
+#ifndef LLVM_LIB_TARGET_TRAX_TRAXISELLOWERING_H
+#define LLVM_LIB_TARGET_TRAX_TRAXISELLOWERING_H
+
+#include "llvm/CodeGen/SelectionDAG.h"
+#include "llvm/CodeGen/TargetLowering.h"
+
+namespace llvm {
+class TRaXSubtarget;
+class TRaXTargetMachine;
+
+namespace TRaXISD {
+enum NodeType : unsigned {
+  FIRST_NUMBER = ISD::BUILTIN_OP_END,
+  CALL,      // jal ra, callee / jalr ra, reg
+  RET,       // jalr zero, ra, 0
+  HI,        // lui %hi(sym)
+  LO,        // the %lo(sym) addend
+  SELECT_CC, // (lhs, rhs, branch opcode, true value, false value)
+  // TRaX operations, from calls to the reserved __trax_* functions.
+  THREADID,
+  COREID,
+  L2ID,
+  RSQRT,
+  RCP,
+  RAND,
+  CLOCK,
+  PRINTI,
+  PRINTF,
+  PRINT,
+  BARRIER,
+  SEMACQ,
+  SEMREL,
+  HALT,
+};
+} // namespace TRaXISD
+
+class TRaXTargetLowering : public TargetLowering {
+  const TRaXSubtarget &Subtarget;
+
+public:
+  TRaXTargetLowering(const TargetMachine &TM, const TRaXSubtarget &STI);
+
+  const char *getTargetNodeName(unsigned Opcode) const override;
+  SDValue LowerOperation(SDValue Op, SelectionDAG &DAG) const override;
+  void ReplaceNodeResults(SDNode *N, SmallVectorImpl<SDValue> &Results,
+                          SelectionDAG &DAG) const override;
+
+  EVT getSetCCResultType(const DataLayout &DL, LLVMContext &Context,
+                         EVT VT) const override {
+    return MVT::i32;
+  }
+  bool isFMAFasterThanFMulAndFAdd(const MachineFunction &MF,
+                                  EVT VT) const override;
+  bool isFPImmLegal(const APFloat &Imm, EVT VT,
+                    bool ForCodeSize) const override {
+    return VT == MVT::f32; // lui/addi on the shared register file
+  }
+  bool isLegalICmpImmediate(int64_t Imm) const override { return isInt<14>(Imm); }
+  bool isLegalAddImmediate(int64_t Imm) const override { return isInt<14>(Imm); }
+  bool isLegalAddressingMode(const DataLayout &DL, const AddrMode &AM, Type *Ty,
+                             unsigned AS,
+                             Instruction *I = nullptr) const override;
+  bool shouldConvertConstantLoadToIntImm(const APInt &Imm,
+                                         Type *Ty) const override {
+    return true;
+  }
+  bool isCheapToSpeculateCttz(Type *Ty) const override { return false; }
+  bool isCheapToSpeculateCtlz(Type *Ty) const override { return false; }
+
+  MachineBasicBlock *
+  EmitInstrWithCustomInserter(MachineInstr &MI,
+                              MachineBasicBlock *BB) const override;
+
+  SDValue LowerFormalArguments(SDValue Chain, CallingConv::ID CallConv,
+                               bool IsVarArg,
+                               const SmallVectorImpl<ISD::InputArg> &Ins,
+                               const SDLoc &DL, SelectionDAG &DAG,
+                               SmallVectorImpl<SDValue> &InVals) const override;
+  SDValue LowerCall(CallLoweringInfo &CLI,
+                    SmallVectorImpl<SDValue> &InVals) const override;
+  bool CanLowerReturn(CallingConv::ID CallConv, MachineFunction &MF,
+                      bool IsVarArg,
+                      const SmallVectorImpl<ISD::OutputArg> &Outs,
+                      LLVMContext &Context) const override;
+  SDValue LowerReturn(SDValue Chain, CallingConv::ID CallConv, bool IsVarArg,
+                      const SmallVectorImpl<ISD::OutputArg> &Outs,
+                      const SmallVectorImpl<SDValue> &OutVals, const SDLoc &DL,
+                      SelectionDAG &DAG) const override;
+
+private:
+  SDValue lowerAddress(SDValue Op, SelectionDAG &DAG) const;
+  SDValue lowerSELECT(SDValue Op, SelectionDAG &DAG) const;
+  SDValue lowerVASTART(SDValue Op, SelectionDAG &DAG) const;
+  /// Lowers a call to a reserved __trax_* function to its instruction; returns an
+  /// empty SDValue when the callee is not one of them.
+  SDValue lowerTRaXBuiltinCall(CallLoweringInfo &CLI,
+                               SmallVectorImpl<SDValue> &InVals) const;
+  SDValue lowerCallResult(SDValue Chain, SDValue InGlue,
+                          CallingConv::ID CallConv, bool IsVarArg,
+                          const SmallVectorImpl<ISD::InputArg> &Ins,
+                          const SDLoc &DL, SelectionDAG &DAG,
+                          SmallVectorImpl<SDValue> &InVals) const;
+};
+
+} // namespace llvm
+
+#endif
