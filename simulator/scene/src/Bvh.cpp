@@ -1,12 +1,14 @@
 #include "trax/scene/Bvh.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <memory>
 #include <glm/common.hpp>
 
 namespace trax::scene {
@@ -51,46 +53,99 @@ namespace {
 
 constexpr uint32_t kParallelBinning = 1u << 16; // ranges this large bin in parallel
 constexpr uint32_t kParallelSubtrees = 1u << 12; // and build their children in parallel
-constexpr int kMaxBins = 64;
+constexpr int kMaxBins = 32;
+
+// A box without default member initialisers, so that arrays of them cost nothing until
+// used (the builder touches only the bins it needs).
+struct RawBox {
+  float lo[3], hi[3];
+  void reset() {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::numeric_limits<float>::max();
+      hi[k] = -std::numeric_limits<float>::max();
+    }
+  }
+  void extend(const RawBox &b) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], b.lo[k]);
+      hi[k] = std::max(hi[k], b.hi[k]);
+    }
+  }
+  float area() const {
+    if (lo[0] > hi[0])
+      return 0;
+    float dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
+    return 2.f * (dx * dy + dx * dz + dy * dz);
+  }
+  Aabb aabb() const {
+    Aabb a;
+    a.min = {lo[0], lo[1], lo[2]};
+    a.max = {hi[0], hi[1], hi[2]};
+    return a;
+  }
+};
+
+// The builder moves primitives themselves (not indices) so that every pass reads memory
+// in order.
+struct Prim {
+  RawBox box;
+  float centre[3];
+  uint32_t id;
+};
 
 // A node of the tree while it is built; indices are in allocation order, which depends on
 // thread timing, so the tree is renumbered depth-first afterwards.
 struct BuildNode {
-  Aabb bounds;
-  uint32_t begin = 0, end = 0; // range of ids
-  uint32_t children[2] = {0, 0};
-  bool leaf = true;
+  RawBox bounds;
+  uint32_t begin, end; // range of prims
+  uint32_t children[2];
+  bool leaf;
 };
 
 struct Bins {
-  std::array<std::array<Aabb, kMaxBins>, 3> bounds;
-  std::array<std::array<uint32_t, kMaxBins>, 3> counts{};
+  RawBox bounds[3][kMaxBins];
+  uint32_t counts[3][kMaxBins];
+  void reset(int n) {
+    for (int axis = 0; axis < 3; ++axis)
+      for (int i = 0; i < n; ++i) {
+        bounds[axis][i].reset();
+        counts[axis][i] = 0;
+      }
+  }
 };
 
 class Builder {
 public:
   Builder(std::span<const Aabb> boxes, const BvhBuildOptions &options)
-      : boxes_(boxes), options_(options), bins_(std::clamp(options.bins, 2, kMaxBins)),
-        ids_(boxes.size()), nodes_(2 * boxes.size()) {
-    centres_.resize(boxes.size());
-    for (size_t i = 0; i < boxes.size(); ++i) {
-      ids_[i] = static_cast<uint32_t>(i);
-      centres_[i] = boxes[i].centre();
-    }
+      : options_(options), bins_(std::clamp(options.bins, 2, kMaxBins)), prims_(boxes.size()),
+        nodes_(std::make_unique_for_overwrite<BuildNode[]>(std::max<size_t>(1, 2 * boxes.size()))) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, boxes.size(), 1 << 14),
+                      [&](const tbb::blocked_range<size_t> &r) {
+                        for (size_t i = r.begin(); i < r.end(); ++i) {
+                          Prim &p = prims_[i];
+                          for (int k = 0; k < 3; ++k) {
+                            p.box.lo[k] = boxes[i].min[k];
+                            p.box.hi[k] = boxes[i].max[k];
+                            p.centre[k] = (boxes[i].min[k] + boxes[i].max[k]) * 0.5f;
+                          }
+                          p.id = static_cast<uint32_t>(i);
+                        }
+                      });
   }
 
   Bvh build() {
     Bvh bvh;
-    if (boxes_.empty())
+    if (prims_.empty())
       return bvh;
-    Aabb bounds = rangeBounds(0, static_cast<uint32_t>(ids_.size()));
     uint32_t root = allocate();
-    nodes_[root].bounds = bounds;
-    nodes_[root].begin = 0;
-    nodes_[root].end = static_cast<uint32_t>(ids_.size());
+    BuildNode &node = nodes_[root];
+    node.bounds = rangeBounds(0, static_cast<uint32_t>(prims_.size()));
+    node.begin = 0;
+    node.end = static_cast<uint32_t>(prims_.size());
+    node.leaf = true;
     buildNode(root);
     bvh.nodes.resize(next_.load());
-    bvh.order.reserve(ids_.size());
+    bvh.order.reserve(prims_.size());
     uint32_t nextFree = 1;
     flatten(root, 0, nextFree, bvh);
     bvh.nodes.resize(nextFree);
@@ -100,27 +155,39 @@ public:
 private:
   uint32_t allocate() { return next_.fetch_add(1); }
 
-  Aabb rangeBounds(uint32_t begin, uint32_t end) const {
-    Aabb box;
-    for (uint32_t i = begin; i < end; ++i)
-      box.extend(boxes_[ids_[i]]);
-    return box;
-  }
-
-  Aabb centreBounds(uint32_t begin, uint32_t end) const {
-    auto body = [&](const tbb::blocked_range<uint32_t> &r, Aabb box) {
+  RawBox rangeBounds(uint32_t begin, uint32_t end) const {
+    auto body = [&](const tbb::blocked_range<uint32_t> &r, RawBox box) {
       for (uint32_t i = r.begin(); i < r.end(); ++i)
-        box.extend(centres_[ids_[i]]);
+        box.extend(prims_[i].box);
       return box;
     };
-    auto join = [](Aabb a, const Aabb &b) {
-      a.extend(b);
-      return a;
+    RawBox empty;
+    empty.reset();
+    return tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14), empty, body,
+                                [](RawBox a, const RawBox &b) {
+                                  a.extend(b);
+                                  return a;
+                                });
+  }
+
+  RawBox centreBounds(uint32_t begin, uint32_t end) const {
+    auto body = [&](const tbb::blocked_range<uint32_t> &r, RawBox box) {
+      for (uint32_t i = r.begin(); i < r.end(); ++i)
+        for (int k = 0; k < 3; ++k) {
+          box.lo[k] = std::min(box.lo[k], prims_[i].centre[k]);
+          box.hi[k] = std::max(box.hi[k], prims_[i].centre[k]);
+        }
+      return box;
     };
+    RawBox empty;
+    empty.reset();
     if (end - begin >= kParallelBinning)
-      return tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14), Aabb{},
-                                  body, join);
-    return body(tbb::blocked_range<uint32_t>(begin, end), Aabb{});
+      return tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14), empty,
+                                  body, [](RawBox a, const RawBox &b) {
+                                    a.extend(b);
+                                    return a;
+                                  });
+    return body(tbb::blocked_range<uint32_t>(begin, end), empty);
   }
 
   int binOf(float c, float lo, float scale) const {
@@ -128,53 +195,68 @@ private:
   }
 
   // Min/max and counts are exact, so merging partial bins in any order gives the same bins.
-  Bins fillBins(uint32_t begin, uint32_t end, const Aabb &centres,
-                const glm::vec3 &scale) const {
-    auto body = [&](const tbb::blocked_range<uint32_t> &r, Bins bins) {
-      for (uint32_t i = r.begin(); i < r.end(); ++i) {
-        uint32_t id = ids_[i];
+  void fillBins(uint32_t begin, uint32_t end, const RawBox &centres, const float scale[3],
+                Bins &out) const {
+    auto body = [&](uint32_t from, uint32_t to, Bins &bins) {
+      for (uint32_t i = from; i < to; ++i) {
+        const Prim &p = prims_[i];
         for (int axis = 0; axis < 3; ++axis) {
-          int b = binOf(centres_[id][axis], centres.min[axis], scale[axis]);
-          bins.bounds[axis][b].extend(boxes_[id]);
+          int b = binOf(p.centre[axis], centres.lo[axis], scale[axis]);
+          bins.bounds[axis][b].extend(p.box);
           ++bins.counts[axis][b];
         }
       }
-      return bins;
     };
-    auto join = [this](Bins a, const Bins &b) {
-      for (int axis = 0; axis < 3; ++axis)
-        for (int i = 0; i < bins_; ++i) {
-          a.bounds[axis][i].extend(b.bounds[axis][i]);
-          a.counts[axis][i] += b.counts[axis][i];
-        }
-      return a;
-    };
-    if (end - begin >= kParallelBinning)
-      return tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14), Bins{},
-                                  body, join);
-    return body(tbb::blocked_range<uint32_t>(begin, end), Bins{});
+    out.reset(bins_);
+    if (end - begin < kParallelBinning) {
+      body(begin, end, out);
+      return;
+    }
+    struct Partial {
+      const Builder *self;
+      const decltype(body) *fill;
+      std::unique_ptr<Bins> bins;
+      Partial(const Builder *s, const decltype(body) *f) : self(s), fill(f), bins(new Bins) {
+        bins->reset(s->bins_);
+      }
+      Partial(Partial &other, tbb::split) : Partial(other.self, other.fill) {}
+      void operator()(const tbb::blocked_range<uint32_t> &r) { (*fill)(r.begin(), r.end(), *bins); }
+      void join(const Partial &o) {
+        for (int axis = 0; axis < 3; ++axis)
+          for (int i = 0; i < self->bins_; ++i) {
+            bins->bounds[axis][i].extend(o.bins->bounds[axis][i]);
+            bins->counts[axis][i] += o.bins->counts[axis][i];
+          }
+      }
+    } partial(this, &body);
+    tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14), partial);
+    out = *partial.bins;
   }
 
   struct Split {
     int axis = -1, bin = 0;
     float cost = 0;
-    Aabb left, right;
+    RawBox left, right;
   };
 
-  Split findSplit(const BuildNode &node, const Aabb &centres) const {
-    glm::vec3 extent = centres.max - centres.min, scale;
-    for (int axis = 0; axis < 3; ++axis)
-      scale[axis] = extent[axis] > 0 ? bins_ / extent[axis] : 0.f;
-    Bins bins = fillBins(node.begin, node.end, centres, scale);
+  Split findSplit(const BuildNode &node, const RawBox &centres) const {
+    float scale[3];
+    for (int axis = 0; axis < 3; ++axis) {
+      float extent = centres.hi[axis] - centres.lo[axis];
+      scale[axis] = extent > 0 ? bins_ / extent : 0.f;
+    }
+    Bins bins;
+    fillBins(node.begin, node.end, centres, scale, bins);
     Split best;
     float area = node.bounds.area();
     for (int axis = 0; axis < 3; ++axis) {
-      if (!(extent[axis] > 0))
+      if (!(centres.hi[axis] - centres.lo[axis] > 0))
         continue;
-      std::array<float, kMaxBins> rightArea{};
-      std::array<uint32_t, kMaxBins> rightCount{};
-      std::array<Aabb, kMaxBins> rightBox;
-      Aabb box;
+      float rightArea[kMaxBins];
+      uint32_t rightCount[kMaxBins];
+      RawBox rightBox[kMaxBins];
+      RawBox box;
+      box.reset();
       uint32_t count = 0;
       for (int i = bins_ - 1; i > 0; --i) {
         box.extend(bins.bounds[axis][i]);
@@ -183,7 +265,7 @@ private:
         rightArea[i] = box.area();
         rightCount[i] = count;
       }
-      box = Aabb{};
+      box.reset();
       count = 0;
       for (int i = 1; i < bins_; ++i) { // split between bin i-1 and bin i
         box.extend(bins.bounds[axis][i - 1]);
@@ -194,9 +276,8 @@ private:
                      options_.intersectionCost *
                          (count * box.area() + rightCount[i] * rightArea[i]) /
                          (area > 0 ? area : 1.f);
-        if (best.axis < 0 || cost < best.cost) {
+        if (best.axis < 0 || cost < best.cost)
           best = {axis, i, cost, box, rightBox[i]};
-        }
       }
     }
     return best;
@@ -207,40 +288,36 @@ private:
     uint32_t count = node.end - node.begin;
     if (count <= 1)
       return;
-    Aabb centres = centreBounds(node.begin, node.end);
+    RawBox centres = centreBounds(node.begin, node.end);
     Split split = findSplit(node, centres);
     bool worthIt = split.axis >= 0 && split.cost < count * options_.intersectionCost;
     if (!worthIt && count <= static_cast<uint32_t>(options_.maxLeafSize))
       return;
 
     uint32_t middle;
-    Aabb leftBounds, rightBounds;
+    RawBox leftBounds, rightBounds;
     if (split.axis >= 0) {
-      glm::vec3 extent = centres.max - centres.min;
-      float scale = bins_ / extent[split.axis];
-      float lo = centres.min[split.axis];
       int axis = split.axis, bin = split.bin;
+      float lo = centres.lo[axis];
+      float scale = bins_ / (centres.hi[axis] - centres.lo[axis]);
       middle = static_cast<uint32_t>(
-          std::partition(ids_.begin() + node.begin, ids_.begin() + node.end,
-                         [&](uint32_t id) { return binOf(centres_[id][axis], lo, scale) < bin; }) -
-          ids_.begin());
+          std::partition(prims_.begin() + node.begin, prims_.begin() + node.end,
+                         [&](const Prim &p) { return binOf(p.centre[axis], lo, scale) < bin; }) -
+          prims_.begin());
       leftBounds = split.left;
       rightBounds = split.right;
     } else {
       // All centres coincide: split the range in half, in a fixed order.
       middle = node.begin + count / 2;
-      std::sort(ids_.begin() + node.begin, ids_.begin() + node.end);
+      std::sort(prims_.begin() + node.begin, prims_.begin() + node.end,
+                [](const Prim &a, const Prim &b) { return a.id < b.id; });
       leftBounds = rangeBounds(node.begin, middle);
       rightBounds = rangeBounds(middle, node.end);
     }
 
     uint32_t left = allocate(), right = allocate();
-    nodes_[left].bounds = leftBounds;
-    nodes_[left].begin = node.begin;
-    nodes_[left].end = middle;
-    nodes_[right].bounds = rightBounds;
-    nodes_[right].begin = middle;
-    nodes_[right].end = node.end;
+    nodes_[left] = {leftBounds, node.begin, middle, {0, 0}, true};
+    nodes_[right] = {rightBounds, middle, node.end, {0, 0}, true};
     node.leaf = false;
     node.children[0] = left;
     node.children[1] = right;
@@ -257,11 +334,12 @@ private:
   void flatten(uint32_t buildIndex, uint32_t index, uint32_t &nextFree, Bvh &bvh) const {
     const BuildNode &node = nodes_[buildIndex];
     BvhNode &out = bvh.nodes[index];
-    out.bounds = node.bounds;
+    out.bounds = node.bounds.aabb();
     if (node.leaf) {
       out.count = static_cast<int32_t>(node.end - node.begin);
       out.first = static_cast<uint32_t>(bvh.order.size());
-      bvh.order.insert(bvh.order.end(), ids_.begin() + node.begin, ids_.begin() + node.end);
+      for (uint32_t i = node.begin; i < node.end; ++i)
+        bvh.order.push_back(prims_[i].id);
       return;
     }
     uint32_t left = nextFree;
@@ -272,12 +350,10 @@ private:
     flatten(node.children[1], left + 1, nextFree, bvh);
   }
 
-  std::span<const Aabb> boxes_;
   BvhBuildOptions options_;
   int bins_;
-  std::vector<glm::vec3> centres_;
-  std::vector<uint32_t> ids_;
-  std::vector<BuildNode> nodes_;
+  std::vector<Prim> prims_;
+  std::unique_ptr<BuildNode[]> nodes_;
   std::atomic<uint32_t> next_{0};
 };
 
