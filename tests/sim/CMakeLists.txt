@@ -2,3 +2,6 @@ add_executable(trax-sim-tests FormatTest.cpp SemanticsTest.cpp SpecialFunctionsT
   DeterminismTest.cpp)
 target_link_libraries(trax-sim-tests PRIVATE trax_sim GTest::gtest_main)
 gtest_discover_tests(trax-sim-tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME trax-sim-cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli-test.sh $<TARGET_FILE:trax-sim> $<TARGET_FILE:trax-mkdemo>)
