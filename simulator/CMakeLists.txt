@@ -26,6 +26,9 @@ add_library(trax_sim STATIC
 target_include_directories(trax_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
 target_link_libraries(trax_sim PUBLIC trax_isa trax_format trax_memory Threads::Threads)
 
+# The cycle-level model (trax_timing, docs/timing.md).
+add_subdirectory(timing)
+
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json REQUIRED)
 # OpenImageIO's CMake package names /usr/include/opencv4, which Debian does not install
