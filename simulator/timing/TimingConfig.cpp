@@ -1,0 +1,247 @@
+#include "trax/timing/TimingConfig.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace trax::timing {
+
+TimingConfig::TimingConfig() {
+  using isa::Unit;
+  // simtrax's default.config: latency, units per TM.
+  unit(Unit::FPADD) = {2, 2};
+  unit(Unit::FPMIN) = {1, 1};
+  unit(Unit::FPCMP) = {1, 1};
+  unit(Unit::INTADD) = {1, 1};
+  unit(Unit::FPMUL) = {2, 1};
+  unit(Unit::INTMUL) = {1, 1};
+  unit(Unit::FPINV) = {16, 1};
+  unit(Unit::CONV) = {1, 1};
+  unit(Unit::BLT) = {1, 1};
+  unit(Unit::BITWISE) = {1, 1};
+  unit(Unit::DEBUG) = {1, 100};
+  // Not functional units in simtrax: the local store is private to each TP (count is
+  // ignored), global accesses are limited by the L1 banks, atomics by the chip-wide unit.
+  unit(Unit::LOCAL) = {1, 1};
+  unit(Unit::GLOBAL) = {1, 1};
+  unit(Unit::ATOMIC) = {1, 1};
+}
+
+namespace {
+
+bool isPowerOfTwo(uint64_t v) { return v && !(v & (v - 1)); }
+
+void checkCache(const CacheConfig &c, const char *name) {
+  if (!c.enabled)
+    return;
+  if (c.latency == 0)
+    throw TimingConfigError(std::string(name) + " latency must be at least 1 cycle");
+  if (c.log2LineWords > 10)
+    throw TimingConfigError(std::string(name) + " line size 2^" +
+                            std::to_string(c.log2LineWords) + " words is too large");
+  if (!isPowerOfTwo(c.capacityWords) || c.capacityWords < c.lineWords())
+    throw TimingConfigError(std::string(name) + " capacity " + std::to_string(c.capacityWords) +
+                            " words must be a power of two of at least one line");
+  if (c.banks == 0 || c.banks > 1024)
+    throw TimingConfigError(std::string(name) + " must have 1 to 1024 banks");
+}
+
+} // namespace
+
+void TimingConfig::validate() const {
+  for (unsigned u = 0; u < NumUnits; ++u) {
+    const char *name = isa::unitName(static_cast<isa::Unit>(u));
+    if (units[u].latency == 0 || units[u].latency > 100000)
+      throw TimingConfigError(std::string(name) + " latency must be between 1 and 100000");
+    if (units[u].count == 0 || units[u].count > 65535)
+      throw TimingConfigError(std::string(name) + " must have between 1 and 65535 units per TM");
+  }
+  checkCache(l1, "L1");
+  checkCache(l2, "L2");
+  if (l1.enabled && l2.enabled && l1.log2LineWords != l2.log2LineWords)
+    throw TimingConfigError("L1 and L2 line sizes must match (2^" +
+                            std::to_string(l1.log2LineWords) + " and 2^" +
+                            std::to_string(l2.log2LineWords) + " words)");
+  if (dram.flatLatency == 0)
+    throw TimingConfigError("MEMORY latency must be at least 1 cycle");
+  if (dram.channels == 0 || dram.channels > 1024 || dram.banksPerChannel == 0 ||
+      dram.banksPerChannel > 1024)
+    throw TimingConfigError("DRAM needs 1 to 1024 channels and 1 to 1024 banks per channel");
+  if (dram.rowBytes < 64 || !isPowerOfTwo(dram.rowBytes))
+    throw TimingConfigError("DRAM row size must be a power of two of at least 64 bytes");
+  if (!(dram.channelGBps > 0) || dram.tCasNs < 0 || dram.tRcdNs < 0 || dram.tRpNs < 0 ||
+      dram.controllerNs < 0)
+    throw TimingConfigError("DRAM timings must be non-negative and the bandwidth positive");
+  if (icache.count == 0 || icache.banks == 0 || icache.fetchesPerBank == 0 ||
+      icache.count > 1024 || icache.banks > 1024)
+    throw TimingConfigError("ICACHE count, banks and fetches per bank must be 1 to 1024");
+  if (atomicLatency == 0 || barrierLatency == 0)
+    throw TimingConfigError("ATOMIC and BARRIER latencies must be at least 1 cycle");
+  if (!(clockGHz > 0.001 && clockGHz < 1000))
+    throw TimingConfigError("CLOCK must be between 0.001 and 1000 GHz");
+}
+
+uint32_t TimingConfig::minimumSharedLatency() const {
+  // A global load that misses L1 comes back no sooner than L1 + L2 latency (or L1 + memory);
+  // atomics and barriers take their latencies. The lookahead is the smallest of these.
+  uint32_t memoryMin = dram.flat ? dram.flatLatency : 1;
+  uint32_t load = (l1.enabled ? l1.latency : 0) + (l2.enabled ? l2.latency : memoryMin);
+  return std::max(1u, std::min({load, atomicLatency, barrierLatency}));
+}
+
+namespace {
+
+struct Line {
+  const std::string &file;
+  unsigned number;
+  std::vector<std::string> words;
+
+  [[noreturn]] void fail(const std::string &what) const {
+    throw TimingConfigError(file + ":" + std::to_string(number) + ": " + what);
+  }
+  size_t size() const { return words.size(); }
+  void arity(size_t min, size_t max, const char *usage) const {
+    if (words.size() < min || words.size() > max)
+      fail("expected `" + std::string(usage) + "`");
+  }
+  uint64_t integer(size_t k, uint64_t min, uint64_t max) const {
+    const std::string &w = words[k];
+    uint64_t v = 0;
+    auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (ec != std::errc() || p != w.data() + w.size())
+      fail("`" + w + "` is not a non-negative integer");
+    if (v < min || v > max)
+      fail("`" + w + "` is out of range [" + std::to_string(min) + ", " + std::to_string(max) +
+           "]");
+    return v;
+  }
+  double real(size_t k) const {
+    const std::string &w = words[k];
+    double v = 0;
+    auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (ec != std::errc() || p != w.data() + w.size() || !std::isfinite(v) || v < 0)
+      fail("`" + w + "` is not a non-negative number");
+    return v;
+  }
+};
+
+void parseCache(const Line &l, CacheConfig &c, const char *usage) {
+  if (l.size() == 2 && l.words[1] == "off") {
+    c.enabled = false;
+    return;
+  }
+  l.arity(5, 7, usage);
+  c.enabled = true;
+  c.latency = static_cast<uint32_t>(l.integer(1, 1, 100000));
+  c.capacityWords = static_cast<uint32_t>(l.integer(2, 1, 1u << 30));
+  c.banks = static_cast<uint32_t>(l.integer(3, 1, 1024));
+  c.log2LineWords = static_cast<uint32_t>(l.integer(4, 0, 10));
+  if (l.size() > 5)
+    c.areaUm2 = l.real(5);
+  if (l.size() > 6)
+    c.powerMw = l.real(6);
+}
+
+} // namespace
+
+void parseTimingConfig(std::string_view text, const std::string &name, TimingConfig &config) {
+  std::istringstream in{std::string(text)};
+  std::string raw;
+  unsigned number = 0;
+  while (std::getline(in, raw)) {
+    ++number;
+    if (auto hash = raw.find('#'); hash != std::string::npos)
+      raw.erase(hash);
+    Line l{name, number, {}};
+    std::istringstream words(raw);
+    for (std::string w; words >> w;)
+      l.words.push_back(w);
+    if (l.words.empty())
+      continue;
+    const std::string &key = l.words[0];
+    bool isUnit = false;
+    for (unsigned u = 0; u < NumUnits && !isUnit; ++u) {
+      if (key != isa::unitName(static_cast<isa::Unit>(u)))
+        continue;
+      isUnit = true;
+      l.arity(2, 5, "UNIT latency [units-per-TM] [area-um2] [power-mW]");
+      UnitConfig &c = config.units[u];
+      c.latency = static_cast<uint32_t>(l.integer(1, 1, 100000));
+      if (l.size() > 2)
+        c.count = static_cast<uint32_t>(l.integer(2, 1, 65535));
+      if (l.size() > 3)
+        c.areaUm2 = l.real(3);
+      if (l.size() > 4)
+        c.powerMw = l.real(4);
+      if (static_cast<isa::Unit>(u) == isa::Unit::ATOMIC)
+        config.atomicLatency = c.latency;
+    }
+    if (isUnit)
+      continue;
+    if (key == "L1") {
+      parseCache(l, config.l1, "L1 latency capacity-words banks log2-line-words [area] [power]");
+    } else if (key == "L2") {
+      parseCache(l, config.l2, "L2 latency capacity-words banks log2-line-words [area] [power]");
+    } else if (key == "MEMORY") {
+      l.arity(2, 3, "MEMORY latency [capacity-words]");
+      config.dram.flatLatency = static_cast<uint32_t>(l.integer(1, 1, 100000));
+      if (l.size() > 2)
+        config.dram.capacityWords = l.integer(2, 1, 1ull << 32);
+    } else if (key == "STREAM") {
+      // simtrax's stream memory does not exist on TRaX chips; accepted and ignored.
+    } else if (key == "ICACHE") {
+      l.arity(4, 4, "ICACHE caches-per-TM banks fetches-per-bank-per-cycle");
+      config.icache.count = static_cast<uint32_t>(l.integer(1, 1, 1024));
+      config.icache.banks = static_cast<uint32_t>(l.integer(2, 1, 1024));
+      config.icache.fetchesPerBank = static_cast<uint32_t>(l.integer(3, 1, 1024));
+    } else if (key == "DRAM") {
+      if (l.size() == 2 && l.words[1] == "flat") {
+        config.dram.flat = true;
+        continue;
+      }
+      l.arity(9, 9,
+              "DRAM channels banks-per-channel row-bytes tCAS-ns tRCD-ns tRP-ns "
+              "GB/s-per-channel controller-ns` or `DRAM flat");
+      DramConfig &d = config.dram;
+      d.flat = false;
+      d.channels = static_cast<uint32_t>(l.integer(1, 1, 1024));
+      d.banksPerChannel = static_cast<uint32_t>(l.integer(2, 1, 1024));
+      d.rowBytes = static_cast<uint32_t>(l.integer(3, 64, 1u << 24));
+      d.tCasNs = l.real(4);
+      d.tRcdNs = l.real(5);
+      d.tRpNs = l.real(6);
+      d.channelGBps = l.real(7);
+      d.controllerNs = l.real(8);
+    } else if (key == "BARRIER") {
+      l.arity(2, 2, "BARRIER latency");
+      config.barrierLatency = static_cast<uint32_t>(l.integer(1, 1, 100000));
+    } else if (key == "CLOCK") {
+      l.arity(2, 2, "CLOCK GHz");
+      config.clockGHz = l.real(1);
+    } else {
+      l.fail("unknown keyword `" + key +
+             "` (expected a unit name, L1, L2, MEMORY, ICACHE, DRAM, BARRIER or CLOCK)");
+    }
+  }
+  try {
+    config.validate();
+  } catch (const TimingConfigError &e) {
+    throw TimingConfigError(name + ": " + e.what());
+  }
+}
+
+TimingConfig loadTimingConfigFile(const std::string &path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw TimingConfigError(path + ": cannot open the configuration file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  TimingConfig config;
+  parseTimingConfig(text.str(), path, config);
+  return config;
+}
+
+} // namespace trax::timing

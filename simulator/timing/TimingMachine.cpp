@@ -1,0 +1,789 @@
+#include "trax/timing/TimingMachine.h"
+
+#include "trax/isa/Disassembler.h"
+#include "trax/timing/EpochPool.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <thread>
+
+namespace trax::timing {
+
+namespace {
+
+using sim::DecodedInsn;
+using sim::StepResult;
+using sim::ThreadState;
+using sim::ThreadStatus;
+
+constexpr uint64_t Never = NotYetKnown;
+constexpr unsigned RegisterSlots = sim::NumRegisterSlots;
+
+// What the issue logic needs to know of each decoded record, computed once.
+enum class Kind : uint8_t { Plain, Control, LoadGlobal, StoreGlobal, Clock };
+
+struct TimingInsn {
+  uint8_t unit = 0;   // isa::Unit
+  Kind kind = Kind::Plain;
+  bool pooled = true; // competes for the TM's units of its kind
+  uint8_t src[3] = {0, 0, 0};
+  uint8_t rd = sim::SinkRegister;
+  uint32_t latency = 1;
+};
+
+// Why a TP did not issue, charged for the cycles until its next attempt.
+enum class Stall : uint8_t { None, Dependence, Memory, BankConflict, Unit, Fetch, Sync };
+
+struct Tp {
+  ThreadState *t = nullptr;
+  uint64_t wake = 0; // first cycle worth an issue attempt (Never: blocked or done)
+  uint64_t stallSince = 0;
+  Stall stall = Stall::None;
+  uint16_t stallDetail = 0; // producing op or unit
+  bool done = false;        // halted or faulted
+  uint64_t doneCycle = 0;
+  uint64_t syncArrival = 0; // the cycle of the pending sync operation
+  uint64_t ready[RegisterSlots] = {};
+  uint16_t producer[RegisterSlots] = {};
+};
+
+struct MemRequest {
+  uint64_t arrival; // cycle it reaches the L2 (or memory)
+  uint32_t tm, tp, seq;
+  uint32_t line;
+  bool store;
+};
+
+struct Waiter {
+  uint32_t request; // index into the TM's requests of this epoch
+  uint32_t tp;
+  uint8_t rd;
+};
+
+struct SyncRequest {
+  uint64_t cycle;
+  uint32_t tm, tp;
+};
+
+struct Tm {
+  uint32_t index = 0;
+  std::vector<Tp> tps;
+  uint64_t nextWake = 0;
+  TmStats stats;
+  CacheTags l1;
+  std::vector<uint32_t> l1BankLine;  // line + 1 read by each bank this cycle
+  std::vector<uint8_t> fetchUsed;    // per icache bank, this cycle
+  std::array<uint32_t, NumUnits> unitUsed{};
+  std::vector<MemRequest> requests;  // this epoch's, in issue order
+  std::vector<uint64_t> requestReady;
+  std::vector<Waiter> waiters;
+  std::vector<SyncRequest> syncs;
+  bool hasOutput = false;
+  bool faulted = false;
+  uint64_t lastDone = 0;
+  explicit Tm(const CacheConfig &c) : l1(c) {}
+};
+
+} // namespace
+
+struct TimingMachine::Impl {
+  Impl(const sim::Program &program, const sim::ChipConfig &chip, const TimingConfig &config,
+       const MemoryImage &image);
+
+  TimingResult run(const sim::OutputSink &sink, const TimingOptions &options);
+
+  void runTm(Tm &tm, uint64_t start, uint64_t end);
+  void attempt(Tm &tm, uint32_t p, uint64_t now);
+  void charge(Tp &tp, uint64_t now, TmStats &s);
+  void resolveMemory(uint64_t epochEnd);
+  void resolveSync(std::optional<sim::FaultReport> &fault);
+  void finishThread(Tm &tm, Tp &tp, uint64_t cycle);
+  sim::FaultReport report(const ThreadState &t, sim::FaultKind kind, uint32_t address,
+                          const std::string &detail) const;
+
+  sim::Program program_;
+  sim::ChipConfig chip_;
+  TimingConfig config_;
+  sim::Machine functional_; // owns the memories, the loaded threads and the decoded program
+  sim::ExecContext ctx_;
+  std::vector<ThreadState> threads_;
+  std::vector<TimingInsn> insns_;
+  std::vector<Tm> tms_;
+  uint32_t tmsPerL2_ = 1;
+  std::vector<CacheTags> l2_;
+  std::vector<BankSchedule> l2Banks_;
+  std::vector<CacheStats> l2Stats_;
+  std::unique_ptr<DramModel> dram_;
+  uint64_t atomicFreeAt_ = 0;
+  uint64_t atomics_ = 0, atomicQueue_ = 0, barriers_ = 0;
+  struct Semaphore {
+    bool held = false;
+    std::vector<std::pair<uint32_t, uint32_t>> waiters; // (tm, tp), first come first served
+  };
+  std::vector<Semaphore> semaphores_;
+  std::vector<std::pair<uint32_t, uint32_t>> atBarrier_;
+  uint64_t barrierLastArrival_ = 0;
+  uint32_t doneThreads_ = 0;
+  uint32_t log2LineWords_ = 4;
+};
+
+TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &chip,
+                          const TimingConfig &config, const MemoryImage &image)
+    : program_(program), chip_(chip), config_(config), functional_(program, chip, image) {
+  config_.validate();
+  ctx_ = functional_.context();
+  const uint32_t n = functional_.numThreads();
+  threads_.reserve(n);
+  for (uint32_t id = 0; id < n; ++id)
+    threads_.push_back(functional_.thread(id));
+
+  const std::vector<DecodedInsn> &code = functional_.decoded();
+  insns_.resize(code.size());
+  for (size_t k = 0; k < code.size(); ++k) {
+    const DecodedInsn &d = code[k];
+    TimingInsn &ti = insns_[k];
+    if (d.op >= isa::NumOps)
+      continue; // faults when executed
+    const isa::InsnInfo &info = isa::info(static_cast<isa::Op>(d.op));
+    ti.unit = static_cast<uint8_t>(info.unit);
+    ti.latency = config_.units[ti.unit].latency;
+    ti.rd = d.rd;
+    unsigned s = 0;
+    if (info.fields & isa::FieldRs1)
+      ti.src[s++] = d.rs1;
+    if (info.fields & isa::FieldRs2)
+      ti.src[s++] = d.rs2;
+    if (info.fields & isa::FieldRs3)
+      ti.src[s++] = d.rs3;
+    const isa::Unit u = info.unit;
+    ti.pooled = u != isa::Unit::LOCAL && u != isa::Unit::GLOBAL && u != isa::Unit::ATOMIC;
+    if (info.flags & (isa::F_BRANCH | isa::F_JUMP))
+      ti.kind = Kind::Control;
+    else if (static_cast<isa::Op>(d.op) == isa::Op::LDG)
+      ti.kind = Kind::LoadGlobal;
+    else if (static_cast<isa::Op>(d.op) == isa::Op::STG)
+      ti.kind = Kind::StoreGlobal;
+    else if (static_cast<isa::Op>(d.op) == isa::Op::CLOCK)
+      ti.kind = Kind::Clock;
+    if (static_cast<isa::Op>(d.op) == isa::Op::JAL || static_cast<isa::Op>(d.op) == isa::Op::JALR)
+      ti.kind = Kind::Control;
+  }
+
+  log2LineWords_ = config_.l1.enabled ? config_.l1.log2LineWords : config_.l2.log2LineWords;
+  CacheConfig l1 = config_.l1;
+  tms_.reserve(chip.tms);
+  for (uint32_t m = 0; m < chip.tms; ++m) {
+    Tm &tm = tms_.emplace_back(l1);
+    tm.index = m;
+    tm.tps.resize(chip.tps);
+    for (uint32_t p = 0; p < chip.tps; ++p)
+      tm.tps[p].t = &threads_[size_t(m) * chip.tps + p];
+    tm.l1BankLine.assign(l1.banks, 0);
+    tm.fetchUsed.assign(size_t(config_.icache.count) * config_.icache.banks, 0);
+  }
+  tmsPerL2_ = (chip.tms + chip.numL2s - 1) / chip.numL2s;
+  for (uint32_t k = 0; k < chip.numL2s; ++k) {
+    l2_.emplace_back(config_.l2);
+    l2Banks_.emplace_back(config_.l2.banks);
+  }
+  l2Stats_.resize(chip.numL2s);
+  dram_ = std::make_unique<DramModel>(config_.dram, 4u << log2LineWords_, config_.clockGHz);
+  semaphores_.resize(chip.numGlobals);
+}
+
+void TimingMachine::Impl::charge(Tp &tp, uint64_t now, TmStats &s) {
+  const uint64_t cycles = now - tp.stallSince;
+  switch (tp.stall) {
+  case Stall::None:
+    return;
+  case Stall::Dependence:
+    s.dependenceStalls[tp.stallDetail] += cycles;
+    break;
+  case Stall::Memory:
+    s.memoryStalls += cycles;
+    break;
+  case Stall::BankConflict:
+    s.bankConflictStalls += cycles;
+    break;
+  case Stall::Unit:
+    s.unitStalls[tp.stallDetail] += cycles;
+    break;
+  case Stall::Fetch:
+    s.fetchStalls += cycles;
+    break;
+  case Stall::Sync:
+    s.syncStalls += cycles;
+    break;
+  }
+  tp.stall = Stall::None;
+}
+
+void TimingMachine::Impl::finishThread(Tm &tm, Tp &tp, uint64_t cycle) {
+  tp.done = true;
+  tp.doneCycle = cycle;
+  tp.wake = Never;
+  tm.lastDone = std::max(tm.lastDone, cycle + 1);
+}
+
+// One issue attempt of TP p in cycle `now`: the in-order, single-issue pipeline's checks in
+// order (operands, instruction fetch, functional unit, L1 bank), then execution.
+void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
+  Tp &tp = tm.tps[p];
+  ThreadState &t = *tp.t;
+  TmStats &s = tm.stats;
+  charge(tp, now, s);
+  const uint32_t pc = t.pc;
+  const TimingInsn &ti = insns_[pc];
+
+  // Scoreboard: every source, and the destination (no two writes of a register in flight).
+  uint64_t ready = tp.ready[ti.src[0]];
+  uint8_t waitReg = ti.src[0];
+  for (unsigned k = 1; k < 3; ++k)
+    if (tp.ready[ti.src[k]] > ready)
+      ready = tp.ready[ti.src[k]], waitReg = ti.src[k];
+  if (tp.ready[ti.rd] > ready)
+    ready = tp.ready[ti.rd], waitReg = ti.rd;
+  if (ready > now) {
+    const uint16_t producer = tp.producer[waitReg];
+    tp.stall = producer == static_cast<uint16_t>(isa::Op::LDG) ? Stall::Memory : Stall::Dependence;
+    tp.stallDetail = producer;
+    tp.stallSince = now;
+    tp.wake = ready;
+    return;
+  }
+  const InstructionCacheConfig &ic = config_.icache;
+  uint8_t &fetch = tm.fetchUsed[(p % ic.count) * ic.banks + pc % ic.banks];
+  if (fetch >= ic.fetchesPerBank) {
+    tp.stall = Stall::Fetch;
+    tp.stallSince = now;
+    tp.wake = now + 1;
+    return;
+  }
+  if (ti.pooled && tm.unitUsed[ti.unit] >= config_.units[ti.unit].count) {
+    tp.stall = Stall::Unit;
+    tp.stallDetail = ti.unit;
+    tp.stallSince = now;
+    tp.wake = now + 1;
+    return;
+  }
+  const DecodedInsn &d = ctx_.code[pc];
+  uint32_t line = 0;
+  if (ti.kind == Kind::LoadGlobal && config_.l1.enabled) {
+    line = static_cast<uint32_t>(uint64_t(t.regs[d.rs1] + static_cast<uint32_t>(d.imm)) >>
+                                 log2LineWords_);
+    uint32_t &bank = tm.l1BankLine[tm.l1.bank(line)];
+    if (bank != 0 && bank != line + 1) {
+      ++s.l1.bankConflicts;
+      tp.stall = Stall::BankConflict;
+      tp.stallSince = now;
+      tp.wake = now + 1;
+      return;
+    }
+    bank = line + 1;
+  }
+
+  // Issue.
+  ++fetch;
+  ++tm.unitUsed[ti.unit];
+  const StepResult r = sim::step(t, ctx_, false);
+  ++s.issued;
+  if (d.op < isa::NumOps) {
+    ++s.byOp[d.op];
+    ++s.unitIssues[ti.unit];
+  }
+  if (!t.output.empty())
+    tm.hasOutput = true;
+  switch (r) {
+  case StepResult::Next:
+    break;
+  case StepResult::Sync:
+    tp.syncArrival = now;
+    tp.stall = Stall::Sync;
+    tp.stallSince = now + 1;
+    tp.wake = Never;
+    tm.syncs.push_back({now, tm.index, p});
+    return;
+  case StepResult::Halt:
+    t.status = ThreadStatus::Halted;
+    finishThread(tm, tp, now);
+    return;
+  default: // a fault, recorded in the thread
+    t.status = ThreadStatus::Faulted;
+    tm.faulted = true;
+    finishThread(tm, tp, now);
+    return;
+  }
+  if (t.executed >= chip_.maxInstructions) {
+    t.status = ThreadStatus::Faulted;
+    t.faultKind = sim::FaultKind::InstructionLimit;
+    t.faultAddress = 0;
+    t.faultDetail = "the thread executed " + std::to_string(t.executed) + " instructions";
+    tm.faulted = true;
+    finishThread(tm, tp, now);
+    return;
+  }
+  tp.wake = now + 1;
+  switch (ti.kind) {
+  case Kind::Plain:
+    break;
+  case Kind::Control:
+    if (ti.latency > 1) { // the next fetch waits for the branch to resolve
+      tp.wake = now + ti.latency;
+      tp.stall = Stall::Dependence;
+      tp.stallDetail = d.op;
+      tp.stallSince = now + 1;
+    }
+    break;
+  case Kind::Clock:
+    t.regs[ti.rd] = static_cast<uint32_t>(now);
+    break;
+  case Kind::StoreGlobal: {
+    const uint32_t storeLine = static_cast<uint32_t>(
+        uint64_t(t.regs[d.rs1] + static_cast<uint32_t>(d.imm)) >> log2LineWords_);
+    ++s.l1.stores;
+    tm.requests.push_back({now + (config_.l1.enabled ? config_.l1.latency : 0u), tm.index, p,
+                           static_cast<uint32_t>(tm.requests.size()), storeLine, true});
+    break;
+  }
+  case Kind::LoadGlobal: {
+    if (ti.rd == sim::SinkRegister)
+      break; // a load into r0 still occupies the bank but nobody waits for it
+    tp.producer[ti.rd] = static_cast<uint16_t>(isa::Op::LDG);
+    if (!config_.l1.enabled) {
+      line = static_cast<uint32_t>(uint64_t(t.regs[d.rs1] + static_cast<uint32_t>(d.imm)) >>
+                                   log2LineWords_);
+      tm.waiters.push_back({static_cast<uint32_t>(tm.requests.size()), p, ti.rd});
+      tm.requests.push_back({now, tm.index, p, static_cast<uint32_t>(tm.requests.size()), line,
+                             false});
+      tp.ready[ti.rd] = Never;
+      return;
+    }
+    ++s.l1.accesses;
+    CacheTags::Line &slot = tm.l1.slot(line);
+    const uint64_t hitReady = now + config_.l1.latency;
+    if (CacheTags::holds(slot, line)) {
+      if (slot.ready == NotYetKnown) {
+        ++s.l1.hitUnderMiss;
+        tm.waiters.push_back({slot.request, p, ti.rd});
+        tp.ready[ti.rd] = Never;
+      } else if (slot.ready > now) {
+        ++s.l1.hitUnderMiss;
+        tp.ready[ti.rd] = std::max(hitReady, slot.ready);
+      } else {
+        ++s.l1.hits;
+        tp.ready[ti.rd] = hitReady;
+      }
+    } else {
+      ++s.l1.misses;
+      const uint32_t id = static_cast<uint32_t>(tm.requests.size());
+      tm.requests.push_back({hitReady, tm.index, p, id, line, false});
+      tm.waiters.push_back({id, p, ti.rd});
+      CacheTags::fill(slot, line, NotYetKnown, id);
+      tp.ready[ti.rd] = Never;
+    }
+    return;
+  }
+  }
+  if (ti.rd != sim::SinkRegister) {
+    tp.ready[ti.rd] = now + ti.latency;
+    tp.producer[ti.rd] = d.op;
+  }
+}
+
+// Simulates cycles [start, end) of one TM. Only this TM's state is touched.
+void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
+  const uint32_t n = static_cast<uint32_t>(tm.tps.size());
+  uint64_t now = std::max(start, tm.nextWake);
+  while (now < end) {
+    tm.unitUsed.fill(0);
+    std::fill(tm.fetchUsed.begin(), tm.fetchUsed.end(), 0);
+    std::fill(tm.l1BankLine.begin(), tm.l1BankLine.end(), 0);
+    uint64_t next = Never;
+    // Rotating priority: a different TP goes first every cycle.
+    uint32_t p = static_cast<uint32_t>(now % n);
+    for (uint32_t k = 0; k < n; ++k, p = p + 1 == n ? 0 : p + 1) {
+      Tp &tp = tm.tps[p];
+      if (tp.wake <= now)
+        attempt(tm, p, now);
+      next = std::min(next, tp.wake);
+    }
+    now = next;
+  }
+  tm.nextWake = now;
+}
+
+// The serial phase, part 1: this epoch's L1 misses and stores reach the L2s and DRAM in
+// (cycle, TM, TP, issue) order; every waiting register learns when its data arrive.
+void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
+  std::vector<MemRequest> all;
+  for (Tm &tm : tms_)
+    all.insert(all.end(), tm.requests.begin(), tm.requests.end());
+  if (all.empty())
+    return;
+  std::sort(all.begin(), all.end(), [](const MemRequest &a, const MemRequest &b) {
+    if (a.arrival != b.arrival)
+      return a.arrival < b.arrival;
+    if (a.tm != b.tm)
+      return a.tm < b.tm;
+    return a.seq < b.seq;
+  });
+  for (Tm &tm : tms_)
+    tm.requestReady.assign(tm.requests.size(), Never);
+  const CacheConfig &c2 = config_.l2;
+  for (const MemRequest &q : all) {
+    const uint32_t l2 = q.tm / tmsPerL2_;
+    CacheStats &s2 = l2Stats_[l2];
+    if (q.store) {
+      uint64_t at = q.arrival;
+      if (c2.enabled) {
+        ++s2.stores;
+        at += c2.latency;
+      }
+      dram_->write(q.line, at);
+      continue;
+    }
+    uint64_t ready;
+    if (c2.enabled) {
+      ++s2.accesses;
+      CacheTags &tags = l2_[l2];
+      const uint64_t serve = l2Banks_[l2].serve(tags.bank(q.line), q.line, q.arrival, s2);
+      CacheTags::Line &slot = tags.slot(q.line);
+      const uint64_t hitReady = serve + c2.latency;
+      if (CacheTags::holds(slot, q.line)) {
+        if (slot.ready > serve)
+          ++s2.hitUnderMiss;
+        else
+          ++s2.hits;
+        ready = std::max(hitReady, slot.ready);
+      } else {
+        ++s2.misses;
+        ready = dram_->read(q.line, hitReady);
+        CacheTags::fill(slot, q.line, ready);
+      }
+    } else {
+      ready = dram_->read(q.line, q.arrival);
+    }
+    tms_[q.tm].requestReady[q.seq] = std::max(ready, epochEnd);
+  }
+  for (Tm &tm : tms_) {
+    for (const MemRequest &q : tm.requests) {
+      if (q.store)
+        continue;
+      CacheTags::Line &slot = tm.l1.slot(q.line);
+      if (config_.l1.enabled && CacheTags::holds(slot, q.line) && slot.ready == NotYetKnown &&
+          slot.request == q.seq)
+        slot.ready = tm.requestReady[q.seq];
+    }
+    for (const Waiter &w : tm.waiters) {
+      Tp &tp = tm.tps[w.tp];
+      const uint64_t ready = tm.requestReady[w.request];
+      tp.ready[w.rd] = ready;
+      if (tp.wake == Never && !tp.done && tp.stall != Stall::Sync) {
+        tp.wake = ready;
+        tm.nextWake = std::min(tm.nextWake, ready);
+      }
+    }
+    tm.requests.clear();
+    tm.waiters.clear();
+  }
+}
+
+// The serial phase, part 2: atomics, semaphores and barriers in (cycle, TM, TP) order, through
+// step()'s resolve mode (the same global-register semantics as the functional simulator).
+void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
+  std::vector<SyncRequest> all;
+  for (Tm &tm : tms_) {
+    all.insert(all.end(), tm.syncs.begin(), tm.syncs.end());
+    tm.syncs.clear();
+  }
+  std::sort(all.begin(), all.end(), [](const SyncRequest &a, const SyncRequest &b) {
+    return a.cycle != b.cycle ? a.cycle < b.cycle : a.tm != b.tm ? a.tm < b.tm : a.tp < b.tp;
+  });
+  auto resume = [&](uint32_t m, uint32_t p, uint64_t at) {
+    Tm &tm = tms_[m];
+    Tp &tp = tm.tps[p];
+    tp.wake = at;
+    tm.nextWake = std::min(tm.nextWake, at);
+  };
+  const uint32_t lat = config_.atomicLatency;
+  for (const SyncRequest &q : all) {
+    Tm &tm = tms_[q.tm];
+    Tp &tp = tm.tps[q.tp];
+    ThreadState &t = *tp.t;
+    const DecodedInsn &d = ctx_.code[t.pc];
+    const uint64_t serve = std::max(q.cycle, atomicFreeAt_);
+    switch (sim::step(t, ctx_, true)) {
+    case StepResult::Next: // a global-register operation
+      ++atomics_;
+      atomicQueue_ += serve - q.cycle;
+      atomicFreeAt_ = serve + 1;
+      if (d.rd != sim::SinkRegister) {
+        tp.ready[d.rd] = serve + lat;
+        tp.producer[d.rd] = d.op;
+      }
+      resume(q.tm, q.tp, serve + lat);
+      break;
+    case StepResult::BarrierWait:
+      t.status = ThreadStatus::BarrierWait;
+      atBarrier_.push_back({q.tm, q.tp});
+      barrierLastArrival_ = std::max(barrierLastArrival_, q.cycle);
+      break;
+    case StepResult::SemAcquire: {
+      ++atomics_;
+      atomicQueue_ += serve - q.cycle;
+      atomicFreeAt_ = serve + 1;
+      Semaphore &sem = semaphores_[t.regs[d.rs1]];
+      if (!sem.held) {
+        sem.held = true;
+        ++t.pc;
+        resume(q.tm, q.tp, serve + lat);
+      } else {
+        t.status = ThreadStatus::SemaphoreWait;
+        sem.waiters.push_back({q.tm, q.tp});
+      }
+      break;
+    }
+    case StepResult::SemRelease: {
+      ++atomics_;
+      atomicQueue_ += serve - q.cycle;
+      atomicFreeAt_ = serve + 1;
+      const uint32_t k = t.regs[d.rs1];
+      Semaphore &sem = semaphores_[k];
+      if (!sem.held) {
+        t.status = ThreadStatus::Faulted;
+        finishThread(tm, tp, q.cycle);
+        ++doneThreads_;
+        if (!fault)
+          fault = report(t, sim::FaultKind::SemaphoreNotHeld, k, "");
+        break;
+      }
+      if (!sem.waiters.empty()) { // handed over directly, first come first served
+        auto [wm, wp] = sem.waiters.front();
+        sem.waiters.erase(sem.waiters.begin());
+        ThreadState &w = *tms_[wm].tps[wp].t;
+        ++w.pc;
+        w.status = ThreadStatus::Runnable;
+        resume(wm, wp, serve + lat);
+      } else {
+        sem.held = false;
+      }
+      ++t.pc;
+      resume(q.tm, q.tp, serve + lat);
+      break;
+    }
+    default: // a fault (bad global register number)
+      t.status = ThreadStatus::Faulted;
+      finishThread(tm, tp, q.cycle);
+      ++doneThreads_;
+      if (!fault)
+        fault = report(t, t.faultKind, t.faultAddress, t.faultDetail);
+      break;
+    }
+  }
+  // A barrier opens when every thread that has not halted waits at it.
+  if (!atBarrier_.empty() && atBarrier_.size() + doneThreads_ == threads_.size()) {
+    const uint64_t release = barrierLastArrival_ + config_.barrierLatency;
+    ++barriers_;
+    for (auto [m, p] : atBarrier_) {
+      ThreadState &t = *tms_[m].tps[p].t;
+      ++t.pc;
+      t.status = ThreadStatus::Runnable;
+      resume(m, p, release);
+    }
+    atBarrier_.clear();
+    barrierLastArrival_ = 0;
+  }
+}
+
+sim::FaultReport TimingMachine::Impl::report(const ThreadState &t, sim::FaultKind kind,
+                                             uint32_t address, const std::string &detail) const {
+  sim::FaultReport r;
+  r.kind = kind;
+  r.thread = t.id;
+  r.core = t.core;
+  r.tp = t.id % chip_.tps;
+  r.pc = program_.textBase + 4 * t.pc;
+  r.address = address;
+  r.instruction = t.pc < program_.text.size() ? isa::disassemble(program_.text[t.pc])
+                                              : std::string("(past the end of .text)");
+  char where[160];
+  std::snprintf(where, sizeof where, "thread %u (TM %u, TP %u) at pc 0x%08x `", t.id, r.core,
+                r.tp, r.pc);
+  char addr[32];
+  std::snprintf(addr, sizeof addr, "0x%08x", address);
+  std::string what = sim::faultKindName(kind);
+  if (kind != sim::FaultKind::Deadlock && kind != sim::FaultKind::InstructionLimit &&
+      kind != sim::FaultKind::PrintError)
+    what += std::string(" (address/value ") + addr + ")";
+  if (!detail.empty())
+    what += "; " + detail;
+  r.message = "fault in " + std::string(where) + r.instruction + "`: " + what;
+  return r;
+}
+
+TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink, const TimingOptions &options) {
+  const auto startTime = std::chrono::steady_clock::now();
+  TimingResult result;
+  const uint32_t lookahead = config_.minimumSharedLatency();
+  unsigned workers = chip_.hostThreads ? chip_.hostThreads
+                                       : std::max(1u, std::thread::hardware_concurrency());
+  workers = std::min<unsigned>(workers, static_cast<unsigned>(tms_.size()));
+  EpochPool pool(workers);
+  std::vector<uint32_t> active;
+  std::atomic<uint32_t> nextActive{0};
+  uint64_t epochStart = 0, epochEnd = 0, epochs = 0;
+  auto job = [&](unsigned) {
+    for (;;) {
+      const uint32_t k = nextActive.fetch_add(1, std::memory_order_relaxed);
+      if (k >= active.size())
+        return;
+      runTm(tms_[active[k]], epochStart, epochEnd);
+    }
+  };
+  std::function<void(unsigned)> jobFn = job;
+  auto lastProgress = startTime;
+  bool stopped = false;
+
+  for (;;) {
+    uint64_t first = Never;
+    for (const Tm &tm : tms_)
+      first = std::min(first, tm.nextWake);
+    if (first == Never)
+      break; // every thread is done, or waits for something that cannot happen
+    if (options.stopCycle && first >= options.stopCycle) {
+      stopped = true;
+      break;
+    }
+    epochStart = first;
+    epochEnd = first + lookahead;
+    active.clear();
+    for (const Tm &tm : tms_)
+      if (tm.nextWake < epochEnd)
+        active.push_back(tm.index);
+    nextActive.store(0, std::memory_order_relaxed);
+    pool.run(jobFn);
+    ++epochs;
+
+    std::optional<sim::FaultReport> fault;
+    for (Tm &tm : tms_) {
+      if (!tm.faulted)
+        continue;
+      for (Tp &tp : tm.tps)
+        if (tp.done && tp.t->status == ThreadStatus::Faulted && !fault)
+          fault = report(*tp.t, tp.t->faultKind, tp.t->faultAddress, tp.t->faultDetail);
+    }
+    uint32_t done = 0;
+    for (const Tm &tm : tms_)
+      for (const Tp &tp : tm.tps)
+        done += tp.done;
+    doneThreads_ = done;
+    if (!fault) {
+      resolveMemory(epochEnd);
+      resolveSync(fault);
+    }
+    for (Tm &tm : tms_) {
+      if (!tm.hasOutput)
+        continue;
+      for (Tp &tp : tm.tps)
+        if (!tp.t->output.empty()) {
+          sink(tp.t->output);
+          tp.t->output.clear();
+        }
+      tm.hasOutput = false;
+    }
+    if (fault) {
+      result.fault = fault;
+      break;
+    }
+    if (options.progress && (epochs & 1023) == 0) {
+      auto now = std::chrono::steady_clock::now();
+      if (now - lastProgress > std::chrono::milliseconds(200)) {
+        lastProgress = now;
+        uint64_t instructions = 0;
+        for (const Tm &tm : tms_)
+          instructions += tm.stats.issued;
+        options.progress(epochEnd, instructions);
+      }
+    }
+  }
+
+  uint64_t cycles = 0;
+  for (const Tm &tm : tms_)
+    cycles = std::max(cycles, tm.lastDone);
+  if (stopped) {
+    cycles = std::max(cycles, options.stopCycle);
+  } else if (!result.fault && doneThreads_ != threads_.size()) {
+    // Nothing can run any more, yet some threads have not halted.
+    uint32_t barrier = 0, sem = 0;
+    for (const ThreadState &t : threads_) {
+      barrier += t.status == ThreadStatus::BarrierWait;
+      sem += t.status == ThreadStatus::SemaphoreWait;
+    }
+    for (const ThreadState &t : threads_)
+      if (t.status == ThreadStatus::BarrierWait || t.status == ThreadStatus::SemaphoreWait) {
+        result.fault = report(t, sim::FaultKind::Deadlock, 0,
+                              std::to_string(barrier) + " threads wait at a barrier, " +
+                                  std::to_string(sem) + " wait for a semaphore, " +
+                                  std::to_string(doneThreads_) +
+                                  " have finished (a barrier needs every thread)");
+        break;
+      }
+  }
+  for (Tm &tm : tms_)
+    for (Tp &tp : tm.tps) {
+      const uint64_t end = tp.done ? std::min(cycles, tp.doneCycle + 1) : cycles;
+      if (tp.stall != Stall::None && tp.stallSince <= end)
+        charge(tp, end, tm.stats);
+      tp.stall = Stall::None;
+      if (tp.done)
+        tm.stats.haltedCycles += cycles - end;
+    }
+
+  TimingStats &s = result.stats;
+  s.cycles = cycles;
+  s.tms = chip_.tms;
+  s.tps = chip_.tps;
+  s.clockGHz = config_.clockGHz;
+  s.lineBytes = 4u << log2LineWords_;
+  for (const Tm &tm : tms_) {
+    s.perTm.push_back(tm.stats);
+    s.total += tm.stats;
+  }
+  s.l2 = l2Stats_;
+  s.dram = dram_->channels();
+  s.dramFlat = config_.dram.flat;
+  s.atomics = atomics_;
+  s.atomicQueueCycles = atomicQueue_;
+  s.barriers = barriers_;
+  s.epochs = epochs;
+  s.lookahead = lookahead;
+  s.stopped = stopped;
+  s.hostThreads = workers;
+  s.hostSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - startTime).count();
+  return result;
+}
+
+TimingMachine::TimingMachine(const sim::Program &program, const sim::ChipConfig &chip,
+                             const TimingConfig &config, const MemoryImage &image)
+    : impl_(std::make_unique<Impl>(program, chip, config, image)) {}
+TimingMachine::~TimingMachine() = default;
+
+TimingResult TimingMachine::run(const sim::OutputSink &sink, const TimingOptions &options) {
+  return impl_->run(sink, options);
+}
+uint32_t TimingMachine::readGlobal(uint32_t address) const {
+  return impl_->functional_.readGlobal(address);
+}
+uint32_t TimingMachine::numThreads() const { return static_cast<uint32_t>(impl_->threads_.size()); }
+const sim::ThreadState &TimingMachine::thread(uint32_t id) const { return impl_->threads_.at(id); }
+uint32_t TimingMachine::globalRegister(uint32_t k) const {
+  if (k >= impl_->ctx_.numGlobals)
+    throw std::out_of_range("global register " + std::to_string(k));
+  return impl_->ctx_.globalRegisters[k];
+}
+
+} // namespace trax::timing

@@ -1,0 +1,3 @@
+add_executable(trax-timing-tests MicrobenchmarkTest.cpp)
+target_link_libraries(trax-timing-tests PRIVATE trax_timing GTest::gtest_main)
+gtest_discover_tests(trax-timing-tests DISCOVERY_TIMEOUT 60)
