@@ -12,11 +12,17 @@ using namespace trax::scene;
 
 namespace {
 
+// The generated model, removed when the benchmark exits.
+struct TerrainFile {
+  std::filesystem::path directory =
+      std::filesystem::temp_directory_path() / ("trax-scene-bench-" + std::to_string(getpid()));
+  std::filesystem::path obj = bench::writeTerrainObj(directory, 724); // 1,048,352 triangles
+  ~TerrainFile() { std::filesystem::remove_all(directory); }
+};
+
 const std::filesystem::path &terrain() {
-  static const std::filesystem::path obj = bench::writeTerrainObj(
-      std::filesystem::temp_directory_path() / ("trax-scene-bench-" + std::to_string(getpid())),
-      724); // 2 * 724^2 = 1,048,352 triangles
-  return obj;
+  static const TerrainFile file;
+  return file.obj;
 }
 
 uint64_t bits(std::initializer_list<int> slots) {
