@@ -69,7 +69,7 @@ foreach(sub ${TRAX_OPTIONAL_COMPONENTS})
   target_compile_definitions(TRaX PRIVATE TRAX_HAVE_${sub_upper}=1)
 endforeach()
 add_dependencies(TRaX TRaXCommonTableGen)
-target_compile_definitions(TRaX PRIVATE ${TRAX_LLVM_DEFINITIONS})
+target_compile_definitions(TRaX PUBLIC ${TRAX_LLVM_DEFINITIONS})
 target_compile_options(TRaX PRIVATE -fno-exceptions)
 target_include_directories(TRaX PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
                                        ${LLVM_INCLUDE_DIRS})

@@ -118,6 +118,7 @@ const char *TRaXTargetLowering::getTargetNodeName(unsigned Opcode) const {
     NODE(BARRIER)
     NODE(SEMACQ)
     NODE(SEMREL)
+    NODE(GINCRESET)
     NODE(HALT)
 #undef NODE
   case TRaXISD::FIRST_NUMBER:
@@ -603,6 +604,8 @@ TRaXTargetLowering::lowerTRaXBuiltinCall(CallLoweringInfo &CLI,
           .Case("__trax_barrier", Builtin{TRaXISD::BARRIER, 0, false, Chained})
           .Case("__trax_semacq", Builtin{TRaXISD::SEMACQ, 1, false, Chained})
           .Case("__trax_semrel", Builtin{TRaXISD::SEMREL, 1, false, Chained})
+          .Case("__trax_gincreset",
+                Builtin{TRaXISD::GINCRESET, 2, true, Chained})
           .Case("__trax_halt", Builtin{TRaXISD::HALT, 0, false, Chained})
           .Default(std::nullopt);
 

@@ -31,6 +31,7 @@ enum NodeType : unsigned {
   BARRIER,
   SEMACQ,
   SEMREL,
+  GINCRESET,
   HALT,
 };
 } // namespace TRaXISD

@@ -57,6 +57,10 @@ def TRaXsemacq : SDNode<"TRaXISD::SEMACQ", SDT_UnaryI32,
                         [SDNPHasChain, SDNPSideEffect, SDNPMayLoad, SDNPMayStore]>;
 def TRaXsemrel : SDNode<"TRaXISD::SEMREL", SDT_UnaryI32,
                         [SDNPHasChain, SDNPSideEffect, SDNPMayLoad, SDNPMayStore]>;
+def TRaXgincreset : SDNode<"TRaXISD::GINCRESET",
+                            SDTypeProfile<1, 2, [SDTCisVT<0, i32>, SDTCisVT<1, i32>,
+                                                 SDTCisVT<2, i32>]>,
+                            [SDNPHasChain, SDNPSideEffect, SDNPMayLoad, SDNPMayStore]>;
 def TRaXhalt : SDNode<"TRaXISD::HALT", SDTNone, [SDNPHasChain, SDNPSideEffect]>;
 
 //===----------------------------------------------------------------------===//
@@ -423,3 +427,4 @@ def : Pat<(TRaXbarrier), (BARRIER)>;
 def : Pat<(TRaXsemacq GPR:$s), (SEMACQ GPR:$s)>;
 def : Pat<(TRaXsemrel GPR:$s), (SEMREL GPR:$s)>;
 def : Pat<(TRaXhalt), (HALT)>;
+def : Pat<(TRaXgincreset GPR:$r, GPR:$limit), (GINCRESET GPR:$r, GPR:$limit)>;

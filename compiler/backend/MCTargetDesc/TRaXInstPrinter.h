@@ -2,6 +2,7 @@
 #ifndef LLVM_LIB_TARGET_TRAX_MCTARGETDESC_TRAXINSTPRINTER_H
 #define LLVM_LIB_TARGET_TRAX_MCTARGETDESC_TRAXINSTPRINTER_H
 
+#include "MCTargetDesc/TRaXMCTargetDesc.h"
 #include "llvm/MC/MCInstPrinter.h"
 
 namespace llvm {
@@ -27,8 +28,8 @@ public:
   std::pair<const char *, uint64_t> getMnemonic(const MCInst *MI) override;
   void printInstruction(const MCInst *MI, uint64_t Address,
                         const MCSubtargetInfo &STI, raw_ostream &O);
-  static const char *getRegisterName(MCRegister Reg);
-  static const char *getRegisterName(MCRegister Reg, unsigned AltIdx);
+  static const char *getRegisterName(MCRegister Reg,
+                                     unsigned AltIdx = TRaX::NoRegAltName);
 };
 
 } // namespace llvm
