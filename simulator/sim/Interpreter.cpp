@@ -9,7 +9,11 @@
 
 namespace trax::sim {
 
-StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, uint64_t *counts) {
+namespace {
+const void *const *handlerTable = nullptr;
+} // namespace
+
+StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, DecodedInsn *code) {
   static const void *const handlers[2 * NumDecodedOps] = {
 #define TRAX_INSN(ENUM, ...) &&L_##ENUM,
 #include "trax/Instructions.inc"
@@ -21,8 +25,11 @@ StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, uin
       &&L_Illegal, &&L_NoFeature, &&L_BadTarget, &&L_EndOfText,
   };
 
-  const DecodedInsn *const code = ctx.code;
-  const DecodedInsn *pc = code + t.pc;
+  if (__builtin_expect(code == nullptr, 0)) { // linkHandlers() asks for the label addresses
+    handlerTable = handlers;
+    return StepResult::Next;
+  }
+  DecodedInsn *pc = code + t.pc;
   uint32_t *const R = t.regs;
   uint8_t *const L = t.local;
   uint32_t *const G = ctx.globalMemory;
@@ -37,8 +44,8 @@ StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, uin
     if (__builtin_expect(left == 0, 0))                                                            \
       goto out;                                                                                    \
     --left;                                                                                        \
-    ++counts[pc - code];                                                                           \
-    goto *handlers[pc->handler];                                                                   \
+    ++pc->count;                                                                                   \
+    goto *pc->handler;                                                                             \
   } while (0)
 #define RS1 (R[I->rs1])
 #define RS2 (R[I->rs2])
@@ -170,6 +177,16 @@ out:
   t.pc = static_cast<uint32_t>(pc - code);
   t.executed += budget - left;
   return result;
+}
+
+void linkHandlers(DecodedInsn *code, size_t size) {
+  if (!handlerTable) {
+    ThreadState t;
+    ExecContext ctx;
+    runSlice(t, ctx, 0, nullptr);
+  }
+  for (size_t k = 0; k < size; ++k)
+    code[k].handler = handlerTable[code[k].handlerIndex];
 }
 
 } // namespace trax::sim

@@ -39,17 +39,17 @@ std::string hex8(uint32_t v) {
 std::vector<DecodedInsn> decodeProgram(const Program &program, bool fma) {
   const uint32_t n = static_cast<uint32_t>(program.text.size());
   std::vector<DecodedInsn> code(n + 1);
-  code[n].op = code[n].handler = OpEndOfText;
+  code[n].op = code[n].handlerIndex = OpEndOfText;
   for (uint32_t k = 0; k < n; ++k) {
     DecodedInsn &d = code[k];
     auto f = isa::decode(program.text[k]);
     if (!f) {
-      d.op = d.handler = OpIllegal;
+      d.op = d.handlerIndex = OpIllegal;
       continue;
     }
     const isa::InsnInfo &info = isa::info(f->op);
     if (info.feature == isa::Feature::FMA && !fma) {
-      d.op = d.handler = OpNoFeature;
+      d.op = d.handlerIndex = OpNoFeature;
       d.aux = static_cast<uint32_t>(f->op);
       continue;
     }
@@ -59,14 +59,14 @@ std::vector<DecodedInsn> decodeProgram(const Program &program, bool fma) {
     d.rs2 = f->rs2;
     d.rs3 = f->rs3;
     d.imm = f->imm;
-    d.handler = d.op;
+    d.handlerIndex = d.op;
     if ((info.fields & isa::FieldRd) && f->rd == 2)
-      d.handler = static_cast<uint16_t>(d.op + NumDecodedOps);
+      d.handlerIndex = static_cast<uint16_t>(d.op + NumDecodedOps);
     if (info.flags & isa::F_BRANCH || f->op == isa::Op::JAL) {
       int64_t target = int64_t(k) + f->imm;
       if (target < 0 || target >= n) {
         DecodedInsn bad;
-        bad.op = bad.handler = OpBadTarget;
+        bad.op = bad.handlerIndex = OpBadTarget;
         bad.imm = static_cast<int32_t>(k);
         bad.aux = program.textBase + 4u * static_cast<uint32_t>(target);
         d.imm = static_cast<int32_t>(code.size() - k);
@@ -74,6 +74,7 @@ std::vector<DecodedInsn> decodeProgram(const Program &program, bool fma) {
       }
     }
   }
+  linkHandlers(code.data(), code.size());
   return code;
 }
 
@@ -318,13 +319,13 @@ RunResult Machine::run(const OutputSink &sink) {
   unsigned workers = config_.hostThreads ? config_.hostThreads
                                          : std::max(1u, std::thread::hardware_concurrency());
   workers = std::min<unsigned>(workers, n);
-  std::vector<std::vector<uint64_t>> counts(workers, std::vector<uint64_t>(code_.size(), 0));
+  std::vector<std::vector<DecodedInsn>> codes(workers, code_); // counts start at 0
   std::vector<uint32_t> runnable;
   runnable.reserve(n);
   std::atomic<uint32_t> next{0};
   bool stop = false;
 
-  auto runThread = [&](ThreadState &t, uint64_t *cnt) {
+  auto runThread = [&](ThreadState &t, DecodedInsn *cnt) {
     uint64_t budget = std::min(config_.quantum, config_.maxInstructions - t.executed);
     StepResult r = budget ? runSlice(t, ctx_, budget, cnt) : StepResult::Next;
     switch (r) {
@@ -348,7 +349,7 @@ RunResult Machine::run(const OutputSink &sink) {
     }
   };
   auto work = [&](unsigned w) {
-    uint64_t *cnt = counts[w].data();
+    DecodedInsn *cnt = codes[w].data();
     for (;;) {
       uint32_t k = next.fetch_add(1, std::memory_order_relaxed);
       if (k >= runnable.size())
@@ -411,8 +412,8 @@ RunResult Machine::run(const OutputSink &sink) {
   RunStats &s = result.stats;
   for (size_t k = 0; k < code_.size(); ++k) {
     uint64_t c = 0;
-    for (const auto &w : counts)
-      c += w[k];
+    for (const auto &w : codes)
+      c += w[k].count;
     if (code_[k].op < isa::NumOps) {
       s.byOp[code_[k].op] += c;
       s.instructions += c;

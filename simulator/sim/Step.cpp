@@ -260,7 +260,7 @@ StepResult step(ThreadState &t, const ExecContext &ctx, bool resolveSync) {
   default:
     FAULT(FaultKind::JumpOutsideText, PC_BYTES);
   }
-  if (I->handler >= NumDecodedOps && (R[2] < ctx.dataEnd || R[2] > ctx.localStoreSize))
+  if (I->handlerIndex >= NumDecodedOps && (R[2] < ctx.dataEnd || R[2] > ctx.localStoreSize))
     FAULT(FaultKind::StackOverflow, R[2]);
   ++t.pc;
   return StepResult::Next;

@@ -90,9 +90,12 @@ enum class StepResult : uint8_t {
 // body runs (global registers are changed; barrier and semaphores are returned to the caller).
 StepResult step(ThreadState &t, const ExecContext &ctx, bool resolveSync);
 
-// The fast interpreter: runs t from t.pc for at most `budget` instructions, counting each
-// executed record in counts[index]. Returns how the slice ended (Next = budget used up).
-StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, uint64_t *counts);
+// The fast interpreter: runs t from t.pc for at most `budget` instructions over `code` (a
+// copy of ctx.code with handlers linked, see linkHandlers), counting each executed record in
+// its `count`. Returns how the slice ended (Next = budget used up).
+StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, DecodedInsn *code);
+// Fills in every record's handler address for runSlice.
+void linkHandlers(DecodedInsn *code, size_t size);
 
 // Helpers shared by both interpreters (slow paths).
 FaultKind localFaultKind(uint32_t address, uint32_t size, uint32_t localStoreSize);
