@@ -14,6 +14,7 @@ struct Run {
   std::unique_ptr<TimingMachine> machine;
   TimingResult result;
   std::string output;
+  uint32_t frameBuffer = 0; // word address
   const TimingStats &stats() const { return result.stats; }
   uint32_t reg(unsigned r, uint32_t thread = 0) const { return machine->thread(thread).regs[r]; }
 };
@@ -41,6 +42,7 @@ inline Run run(const sim::ProgramBuilder &b, const sim::ChipConfig &chipConfig =
   MemoryImage image;
   sim::addFrameBuffer(image, width, height, chipConfig.tms);
   sim::finishImage(image, chipConfig.globalWords);
+  r.frameBuffer = image.slot(TRAX_START_FB);
   r.machine = std::make_unique<TimingMachine>(p, chipConfig, timing, image);
   r.result = r.machine->run([&](std::string_view s) { r.output += s; });
   return r;
