@@ -41,9 +41,8 @@ StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, Dec
 
 #define DISPATCH()                                                                                 \
   do {                                                                                             \
-    if (__builtin_expect(left == 0, 0))                                                            \
-      goto out;                                                                                    \
-    --left;                                                                                        \
+    if (__builtin_expect(__builtin_sub_overflow(left, 1, &left), 0)) /* one sub + jb */          \
+      goto budget_used;                                                                            \
     ++pc->count;                                                                                   \
     goto *pc->handler;                                                                             \
   } while (0)
@@ -173,6 +172,8 @@ L_BadTarget: {
 L_EndOfText:
   FAULT(FaultKind::JumpOutsideText, PC_BYTES);
 
+budget_used:
+  left = 0; // the failed subtraction wrapped it
 out:
   t.pc = static_cast<uint32_t>(pc - code);
   t.executed += budget - left;
