@@ -10,11 +10,38 @@ add_executable(trax_scene_tests
   BadSceneFilesTest.cpp
   BvhTest.cpp
   CornellLayoutTest.cpp
+  SampleCornellTest.cpp
   SlotMaskTest.cpp
   TablesTest.cpp
   TextureTest.cpp)
 target_link_libraries(trax_scene_tests PRIVATE trax_scene GTest::gtest_main
                       PkgConfig::OpenImageIO TBB::tbb)
 target_compile_definitions(trax_scene_tests PRIVATE
-  TRAX_CORNELL_DIR="${TRAX_SHARED_DIR}/scenes/cornell")
+  TRAX_CORNELL_DIR="${TRAX_SHARED_DIR}/scenes/cornell"
+  TRAX_SAMPLE_CORNELL_DIR="${CMAKE_SOURCE_DIR}/samples/cornell")
 gtest_discover_tests(trax_scene_tests DISCOVERY_TIMEOUT 30)
+
+# trax-sim's scene options end to end, on the mandelbrot demo program (no .trax.slots, so
+# every part is built).
+if(TARGET trax-sim AND TARGET trax-mkdemo)
+  set(demo ${CMAKE_CURRENT_BINARY_DIR}/scene-demo.elf)
+  set(sample ${CMAKE_SOURCE_DIR}/samples/cornell)
+  add_test(NAME scene.trax-sim.explain-layout
+    COMMAND sh -c "$<TARGET_FILE:trax-mkdemo> -o ${demo} && $<TARGET_FILE:trax-sim> ${demo} \
+      --model ${sample}/cornell.obj --view-file ${sample}/cornell.view \
+      --light-file ${sample}/cornell.light --width 16 --height 8 --explain-layout")
+  set_tests_properties(scene.trax-sim.explain-layout PROPERTIES PASS_REGULAR_EXPRESSION
+    "frame buffer +built +64 +384.*BVH nodes +built.*triangles +built +[0-9]+ +352.*camera +built.*Hammersley table +built")
+  add_test(NAME scene.trax-sim.runs-with-scene
+    COMMAND sh -c "$<TARGET_FILE:trax-mkdemo> -o ${demo}.run && $<TARGET_FILE:trax-sim> \
+      ${demo}.run --tms 1 --tps 2 --width 8 --height 8 --model ${sample}/cornell.obj \
+      --view-file ${sample}/cornell.view")
+  set_tests_properties(scene.trax-sim.runs-with-scene PROPERTIES PASS_REGULAR_EXPRESSION
+    "32 triangles, 5 materials")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad-face.obj "v 0 0 0\nv 1 0 0\nf 1 2 3\n")
+  add_test(NAME scene.trax-sim.bad-model
+    COMMAND sh -c "$<TARGET_FILE:trax-mkdemo> -o ${demo}.bad && $<TARGET_FILE:trax-sim> \
+      ${demo}.bad --model ${CMAKE_CURRENT_BINARY_DIR}/bad-face.obj; test $? -eq 2")
+  set_tests_properties(scene.trax-sim.bad-model PROPERTIES PASS_REGULAR_EXPRESSION
+    "bad-face.obj:3: vertex index 3 is out of range")
+endif()
