@@ -1,5 +1,6 @@
-// BVH build speed (goal: over 1M triangles per second on 2 cores) and quality: simtrax's
-// SAH cost and the nodes and triangles a closest-hit traversal visits per ray.
+// BVH build speed (goal: over 1M triangles per second on 2 cores) and quality:
+// simtrax's SAH cost and the nodes and triangles a closest-hit traversal visits
+// per ray.
 #include "ProceduralModels.h"
 #include "trax/scene/Bvh.h"
 #include "trax/scene/BvhTraversal.h"
@@ -46,9 +47,14 @@ void BM_BuildBvh(benchmark::State &state) {
   state.counters["nodes"] = double(bvh.nodes.size());
   state.counters["SAH"] = bvh.sahCost();
 }
-BENCHMARK(BM_BuildBvh)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BuildBvh)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
-// Rays from outside the sphere towards random points near it: half hit, half graze or miss.
+// Rays from outside the sphere towards random points near it: half hit, half
+// graze or miss.
 void BM_TraverseBvh(benchmark::State &state) {
   const auto &tris = sphere(state.range(0));
   Bvh bvh = buildBvh(boundsOf(tris));
@@ -57,7 +63,8 @@ void BM_TraverseBvh(benchmark::State &state) {
   std::uniform_real_distribution<float> jitter(-0.8f, 0.8f);
   std::vector<std::pair<glm::vec3, glm::vec3>> rays(4096);
   for (auto &[o, d] : rays) {
-    glm::vec3 dir = glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng)));
+    glm::vec3 dir =
+        glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng)));
     o = dir * 3.0f;
     d = glm::vec3(jitter(rng), jitter(rng), jitter(rng)) - o;
   }

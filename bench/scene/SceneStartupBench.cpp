@@ -1,5 +1,6 @@
-// Start-up time and global memory of a 1M+ triangle scene (procedural terrain OBJ) when the
-// program reads everything, only the triangles, or only the frame buffer (slot mask).
+// Start-up time and global memory of a 1M+ triangle scene (procedural terrain
+// OBJ) when the program reads everything, only the triangles, or only the frame
+// buffer (slot mask).
 #include "ProceduralModels.h"
 #include "trax/scene/SceneMemory.h"
 
@@ -15,8 +16,10 @@ namespace {
 // The generated model, removed when the benchmark exits.
 struct TerrainFile {
   std::filesystem::path directory =
-      std::filesystem::temp_directory_path() / ("trax-scene-bench-" + std::to_string(getpid()));
-  std::filesystem::path obj = bench::writeTerrainObj(directory, 724); // 1,048,352 triangles
+      std::filesystem::temp_directory_path() /
+      ("trax-scene-bench-" + std::to_string(getpid()));
+  std::filesystem::path obj =
+      bench::writeTerrainObj(directory, 724); // 1,048,352 triangles
   ~TerrainFile() { std::filesystem::remove_all(directory); }
 };
 
@@ -51,21 +54,37 @@ void startup(benchmark::State &state, std::optional<uint64_t> mask) {
   state.counters["MiB"] = words * 4.0 / (1 << 20);
 }
 
-void BM_StartupEverything(benchmark::State &state) { startup(state, std::nullopt); }
+void BM_StartupEverything(benchmark::State &state) {
+  startup(state, std::nullopt);
+}
 void BM_StartupRayCaster(benchmark::State &state) {
-  // A ray caster: BVH, triangles, materials, camera, light; no z-buffer, tables, normals.
-  startup(state, bits({TRAX_XRES, TRAX_YRES, TRAX_START_FB, TRAX_START_SCENE, TRAX_START_MATLS,
-                       TRAX_START_LIGHT}));
+  // A ray caster: BVH, triangles, materials, camera, light; no z-buffer,
+  // tables, normals.
+  startup(state, bits({TRAX_XRES, TRAX_YRES, TRAX_START_FB, TRAX_START_SCENE,
+                       TRAX_START_MATLS, TRAX_START_LIGHT}));
 }
 void BM_StartupTrianglesOnly(benchmark::State &state) {
-  startup(state, bits({TRAX_START_FB, TRAX_START_TRIANGLES, TRAX_NUM_TRIANGLES}));
+  startup(state,
+          bits({TRAX_START_FB, TRAX_START_TRIANGLES, TRAX_NUM_TRIANGLES}));
 }
 void BM_StartupFrameBufferOnly(benchmark::State &state) {
   startup(state, bits({TRAX_XRES, TRAX_YRES, TRAX_START_FB}));
 }
-BENCHMARK(BM_StartupEverything)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_StartupRayCaster)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_StartupTrianglesOnly)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_StartupFrameBufferOnly)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_StartupEverything)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK(BM_StartupRayCaster)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK(BM_StartupTrianglesOnly)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK(BM_StartupFrameBufferOnly)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
 
 } // namespace

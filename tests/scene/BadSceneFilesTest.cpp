@@ -30,7 +30,9 @@ const char *kQuad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
 
 TEST(BadSceneFiles, ValidModelLoads) {
   TempDir dir;
-  auto file = dir.write("model.obj", std::string(kQuad) + "vt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1 4/1/1\n");
+  auto file = dir.write("model.obj",
+                        std::string(kQuad) +
+                            "vt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1 4/1/1\n");
   Model model = loadObj(file);
   EXPECT_EQ(model.triangles.size(), 2u);
   EXPECT_TRUE(model.hasNormals);
@@ -41,7 +43,8 @@ TEST(BadSceneFiles, ValidModelLoads) {
 TEST(BadSceneFiles, UnknownKeyword) {
   TempDir dir;
   std::string e = objError(dir, std::string(kQuad) + "vq 1 2 3\n");
-  EXPECT_NE(e.find("model.obj:5: unknown keyword 'vq'"), std::string::npos) << e;
+  EXPECT_NE(e.find("model.obj:5: unknown keyword 'vq'"), std::string::npos)
+      << e;
 }
 
 TEST(BadSceneFiles, BadNumbers) {
@@ -49,32 +52,42 @@ TEST(BadSceneFiles, BadNumbers) {
   std::string e = objError(dir, "v 0 0 0\nv 1 x 0\n");
   EXPECT_NE(e.find("model.obj:2: 'x' is not a number"), std::string::npos) << e;
   e = objError(dir, "v 0 0 0\nv 1 nan 0\n");
-  EXPECT_NE(e.find("model.obj:2: 'nan' is not a finite number"), std::string::npos) << e;
+  EXPECT_NE(e.find("model.obj:2: 'nan' is not a finite number"),
+            std::string::npos)
+      << e;
   e = objError(dir, "v 0 0 inf\n");
   EXPECT_NE(e.find("model.obj:1:"), std::string::npos) << e;
   e = objError(dir, "v 0 0 1e999\n");
   EXPECT_NE(e.find("model.obj:1:"), std::string::npos) << e;
   e = objError(dir, "v 0 0\n");
-  EXPECT_NE(e.find("model.obj:1: 'v' takes 3 to 4 numbers, found 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("model.obj:1: 'v' takes 3 to 4 numbers, found 2"),
+            std::string::npos)
+      << e;
 }
 
 TEST(BadSceneFiles, FaceIndicesOutOfRange) {
   TempDir dir;
   std::string e = objError(dir, std::string(kQuad) + "f 1 2 5\n");
-  EXPECT_NE(e.find("model.obj:5: vertex index 5 is out of range"), std::string::npos) << e;
+  EXPECT_NE(e.find("model.obj:5: vertex index 5 is out of range"),
+            std::string::npos)
+      << e;
   e = objError(dir, std::string(kQuad) + "f 1 2 0\n");
   EXPECT_NE(e.find("model.obj:5:"), std::string::npos) << e;
   e = objError(dir, std::string(kQuad) + "f -5 1 2\n");
   EXPECT_NE(e.find("model.obj:5:"), std::string::npos) << e;
   e = objError(dir, std::string(kQuad) + "f 1/1 2/1 3/1\n");
-  EXPECT_NE(e.find("model.obj:5: texture coordinate index 1 is out of range"), std::string::npos)
+  EXPECT_NE(e.find("model.obj:5: texture coordinate index 1 is out of range"),
+            std::string::npos)
       << e;
   e = objError(dir, std::string(kQuad) + "f 1//2 2//2 3//2\n");
   EXPECT_NE(e.find("model.obj:5: normal index 2"), std::string::npos) << e;
   e = objError(dir, std::string(kQuad) + "f 1 2\n");
-  EXPECT_NE(e.find("model.obj:5: a face needs at least 3 vertices"), std::string::npos) << e;
+  EXPECT_NE(e.find("model.obj:5: a face needs at least 3 vertices"),
+            std::string::npos)
+      << e;
   e = objError(dir, std::string(kQuad) + "f 1 2 3abc\n");
-  EXPECT_NE(e.find("model.obj:5: bad vertex index '3abc'"), std::string::npos) << e;
+  EXPECT_NE(e.find("model.obj:5: bad vertex index '3abc'"), std::string::npos)
+      << e;
   // Negative (relative) indices are fine when in range.
   EXPECT_EQ(objError(dir, std::string(kQuad) + "f -1 -2 -3\n"), "");
 }
@@ -96,32 +109,40 @@ TEST(BadSceneFiles, BadMaterialFiles) {
   TempDir dir;
   dir.write("m.mtl", "newmtl a\nKd 1 1\n");
   std::string e = objError(dir, "mtllib m.mtl\n");
-  EXPECT_NE(e.find("m.mtl:2: 'Kd' takes 3 numbers, found 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("m.mtl:2: 'Kd' takes 3 numbers, found 2"), std::string::npos)
+      << e;
   dir.write("m.mtl", "newmtl a\nKd 1 1 1\nshininess 4\n");
   e = objError(dir, "mtllib m.mtl\n");
-  EXPECT_NE(e.find("m.mtl:3: unknown keyword 'shininess'"), std::string::npos) << e;
+  EXPECT_NE(e.find("m.mtl:3: unknown keyword 'shininess'"), std::string::npos)
+      << e;
   dir.write("m.mtl", "Kd 1 1 1\n");
   e = objError(dir, "mtllib m.mtl\n");
-  EXPECT_NE(e.find("m.mtl:1: 'Kd' before any 'newmtl'"), std::string::npos) << e;
+  EXPECT_NE(e.find("m.mtl:1: 'Kd' before any 'newmtl'"), std::string::npos)
+      << e;
   dir.write("m.mtl", "newmtl a\nillum 2.5\n");
   e = objError(dir, "mtllib m.mtl\n");
-  EXPECT_NE(e.find("m.mtl:2: 'illum' takes an integer"), std::string::npos) << e;
+  EXPECT_NE(e.find("m.mtl:2: 'illum' takes an integer"), std::string::npos)
+      << e;
 }
 
 TEST(BadSceneFiles, EmptyModel) {
   TempDir dir;
   std::string e = objError(dir, "# nothing\n");
-  EXPECT_NE(e.find("model.obj: the model has no faces"), std::string::npos) << e;
+  EXPECT_NE(e.find("model.obj: the model has no faces"), std::string::npos)
+      << e;
 }
 
 TEST(BadSceneFiles, BadViewAndLightFiles) {
   TempDir dir;
   auto view = dir.write("v.view", "0 0 0  0 0 -1  0 1 0  0  -1 1 -1 1\n");
   std::string e = errorOf([&] { readViewFile(view); });
-  EXPECT_NE(e.find("v.view:1: expected 15 numbers, found 14"), std::string::npos) << e;
+  EXPECT_NE(e.find("v.view:1: expected 15 numbers, found 14"),
+            std::string::npos)
+      << e;
   view = dir.write("v.view", "0 0 0\n0 0 -1\n0 1 0 0 -1 1 -1 1 2 7\n");
   e = errorOf([&] { readViewFile(view); });
-  EXPECT_NE(e.find("v.view:3: more than the 15 numbers"), std::string::npos) << e;
+  EXPECT_NE(e.find("v.view:3: more than the 15 numbers"), std::string::npos)
+      << e;
   view = dir.write("v.view", "0 0 0\n0 0 zero\n");
   e = errorOf([&] { readViewFile(view); });
   EXPECT_NE(e.find("v.view:2: 'zero' is not a number"), std::string::npos) << e;
@@ -133,10 +154,13 @@ TEST(BadSceneFiles, BadViewAndLightFiles) {
   EXPECT_NE(e.find("parallel"), std::string::npos) << e;
   auto light = dir.write("l.light", "1 2\n");
   e = errorOf([&] { readLightFile(light); });
-  EXPECT_NE(e.find("l.light:1: expected 3 numbers, found 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("l.light:1: expected 3 numbers, found 2"), std::string::npos)
+      << e;
   light = dir.write("l.light", "1 2 -inf\n");
   e = errorOf([&] { readLightFile(light); });
-  EXPECT_NE(e.find("l.light:1: '-inf' is not a finite number"), std::string::npos) << e;
+  EXPECT_NE(e.find("l.light:1: '-inf' is not a finite number"),
+            std::string::npos)
+      << e;
 }
 
 TEST(BadSceneFiles, BinaryGarbageIsRejected) {

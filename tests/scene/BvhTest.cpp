@@ -1,5 +1,5 @@
-// BVH builder: structure invariants, determinism across thread counts, traversal equal to
-// brute force on random rays.
+// BVH builder: structure invariants, determinism across thread counts,
+// traversal equal to brute force on random rays.
 #include "trax/scene/Bvh.h"
 #include "trax/scene/BvhTraversal.h"
 
@@ -12,7 +12,8 @@ using namespace trax::scene;
 
 namespace {
 
-std::vector<TrianglePoints> randomTriangles(size_t count, unsigned seed, float size = 0.05f) {
+std::vector<TrianglePoints> randomTriangles(size_t count, unsigned seed,
+                                            float size = 0.05f) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> pos(-1.f, 1.f), off(-size, size);
   std::vector<TrianglePoints> tris(count);
@@ -32,9 +33,10 @@ std::vector<Aabb> boundsOf(const std::vector<TrianglePoints> &tris) {
   return boxes;
 }
 
-// Every triangle in exactly one leaf, every node reached once, children inside parents,
-// simtrax's numbering (left child odd, right = left + 1).
-void expectValid(const Bvh &bvh, const std::vector<Aabb> &boxes, int maxLeafSize) {
+// Every triangle in exactly one leaf, every node reached once, children inside
+// parents, simtrax's numbering (left child odd, right = left + 1).
+void expectValid(const Bvh &bvh, const std::vector<Aabb> &boxes,
+                 int maxLeafSize) {
   ASSERT_FALSE(bvh.nodes.empty());
   std::vector<int> seenTri(boxes.size(), 0), seenNode(bvh.nodes.size(), 0);
   ASSERT_EQ(bvh.order.size(), boxes.size());
@@ -88,7 +90,8 @@ TEST(Bvh, RandomTrianglesGiveAValidTree) {
   Bvh bvh = buildBvh(boxes);
   expectValid(bvh, boxes, 8);
   EXPECT_GT(bvh.sahCost(), 1.0);
-  EXPECT_LT(bvh.sahCost(), 200.0) << "a binned SAH tree over uniform triangles is cheap";
+  EXPECT_LT(bvh.sahCost(), 200.0)
+      << "a binned SAH tree over uniform triangles is cheap";
 }
 
 TEST(Bvh, SmallAndDegenerateInputs) {
@@ -98,7 +101,8 @@ TEST(Bvh, SmallAndDegenerateInputs) {
     expectValid(buildBvh(boxes), boxes, 8);
   }
   // All triangles identical: no SAH split exists, yet leaves stay small.
-  std::vector<TrianglePoints> same(100, TrianglePoints{glm::vec3(0, 0, 0), glm::vec3(1, 0, 0),
+  std::vector<TrianglePoints> same(100, TrianglePoints{glm::vec3(0, 0, 0),
+                                                       glm::vec3(1, 0, 0),
                                                        glm::vec3(0, 1, 0)});
   auto boxes = boundsOf(same);
   BvhBuildOptions options;
@@ -149,12 +153,13 @@ TEST(Bvh, TraversalEqualsBruteForce) {
     }
   }
   EXPECT_GT(hits, 300);
-  EXPECT_LT(stats.trianglesTested, 3000ull * 3000 / 10) << "the tree prunes most triangles";
+  EXPECT_LT(stats.trianglesTested, 3000ull * 3000 / 10)
+      << "the tree prunes most triangles";
 }
 
 TEST(Bvh, AxisAlignedRaysThroughSharedEdges) {
-  // A grid of quads; rays along -z through vertices and edges must find the same triangle
-  // as brute force (ties go to the lowest index).
+  // A grid of quads; rays along -z through vertices and edges must find the
+  // same triangle as brute force (ties go to the lowest index).
   std::vector<TrianglePoints> tris;
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 8; ++x) {

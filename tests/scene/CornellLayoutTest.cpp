@@ -1,5 +1,6 @@
-// Builds the Cornell box image and checks every part against values this test works out on
-// its own from the .obj/.mtl/.view/.light files and simtrax's loader rules.
+// Builds the Cornell box image and checks every part against values this test
+// works out on its own from the .obj/.mtl/.view/.light files and simtrax's
+// loader rules.
 #include "SceneTestUtil.h"
 #include "trax/scene/SceneMemory.h"
 
@@ -61,9 +62,11 @@ struct ExpectedTriangle {
   int material;
 };
 
-// simtrax's OBJ rules: quads split (0 1 2) (0 2 3), material 0 before any usemtl.
-std::vector<ExpectedTriangle> readObj(const std::filesystem::path &file,
-                                      const std::vector<ExpectedMaterial> &materials) {
+// simtrax's OBJ rules: quads split (0 1 2) (0 2 3), material 0 before any
+// usemtl.
+std::vector<ExpectedTriangle>
+readObj(const std::filesystem::path &file,
+        const std::vector<ExpectedMaterial> &materials) {
   std::vector<glm::vec3> v, vt;
   std::vector<ExpectedTriangle> tris;
   int material = 0;
@@ -80,7 +83,8 @@ std::vector<ExpectedTriangle> readObj(const std::filesystem::path &file,
       std::string name;
       words >> name;
       material = 0;
-      while (material < int(materials.size()) && materials[material].name != name)
+      while (material < int(materials.size()) &&
+             materials[material].name != name)
         ++material;
     } else if (key == "f") {
       std::vector<std::pair<int, int>> corners;
@@ -161,7 +165,10 @@ TEST_F(CornellLayout, FrameBufferZBufferAndMaterialsFollowTheHeader) {
 
 TEST_F(CornellLayout, MaterialWords) {
   ASSERT_EQ(materials.size(), 4u);
-  materials.push_back({"grey", 0, {0.78f, 0.78f, 0.78f}, {0.78f, 0.78f, 0.78f},
+  materials.push_back({"grey",
+                       0,
+                       {0.78f, 0.78f, 0.78f},
+                       {0.78f, 0.78f, 0.78f},
                        {0.78f, 0.78f, 0.78f}});
   for (size_t m = 0; m < materials.size(); ++m) {
     uint32_t at = slot(TRAX_START_MATLS) + 25 * uint32_t(m);
@@ -173,7 +180,8 @@ TEST_F(CornellLayout, MaterialWords) {
       EXPECT_EQ(image.getFloat(at + 7 + c), e.ks[c]) << e.name;
     }
     for (int map = 0; map < 3; ++map) {
-      EXPECT_EQ(intAt(image, at + 10 + 5 * map), -1) << e.name << " has no textures";
+      EXPECT_EQ(intAt(image, at + 10 + 5 * map), -1)
+          << e.name << " has no textures";
       for (int k = 1; k < 5; ++k)
         EXPECT_EQ(image.getFloat(at + 10 + 5 * map + k), 0.f);
     }
@@ -188,7 +196,8 @@ TEST_F(CornellLayout, BvhRootIsAlignedAfterTheMaterials) {
   EXPECT_EQ(root % 8, 0u);
   EXPECT_EQ(slot(TRAX_START_TRIANGLES), root + 8 * slot(TRAX_NUM_NODES));
   EXPECT_EQ(slot(TRAX_START_TEX_COORDS), slot(TRAX_START_TRIANGLES) + 11 * 32);
-  EXPECT_EQ(slot(kSlotStartVertexNormals), slot(TRAX_START_TEX_COORDS) + 9 * 32);
+  EXPECT_EQ(slot(kSlotStartVertexNormals),
+            slot(TRAX_START_TEX_COORDS) + 9 * 32);
   uint32_t nodes = slot(TRAX_NUM_NODES);
   EXPECT_EQ(slot(kSlotStartCosts), slot(kSlotStartVertexNormals) + 9 * 32);
   EXPECT_EQ(slot(kSlotStartSubtreeSizes), slot(kSlotStartCosts) + nodes);
@@ -199,7 +208,8 @@ TEST_F(CornellLayout, BvhRootIsAlignedAfterTheMaterials) {
 TEST_F(CornellLayout, TrianglesMatchTheObjFile) {
   ASSERT_EQ(triangles.size(), 32u);
   std::vector<bool> used(triangles.size(), false);
-  uint32_t start = slot(TRAX_START_TRIANGLES), tex = slot(TRAX_START_TEX_COORDS),
+  uint32_t start = slot(TRAX_START_TRIANGLES),
+           tex = slot(TRAX_START_TEX_COORDS),
            normals = slot(kSlotStartVertexNormals);
   for (uint32_t i = 0; i < 32; ++i) {
     uint32_t at = start + 11 * i;
@@ -207,8 +217,8 @@ TEST_F(CornellLayout, TrianglesMatchTheObjFile) {
     bool found = false;
     for (size_t k = 0; k < triangles.size() && !found; ++k) {
       const ExpectedTriangle &e = triangles[k];
-      if (used[k] || vec3At(image, at) != e.p[0] || vec3At(image, at + 3) != e.p[1] ||
-          vec3At(image, at + 6) != e.p[2])
+      if (used[k] || vec3At(image, at) != e.p[0] ||
+          vec3At(image, at + 3) != e.p[1] || vec3At(image, at + 6) != e.p[2])
         continue;
       found = used[k] = true;
       EXPECT_EQ(intAt(image, at + 10), e.material);
@@ -240,7 +250,8 @@ TEST_F(CornellLayout, BvhInvariants) {
       ASSERT_EQ(children, -1);
       ASSERT_EQ(first % 2, 1u) << "left children have odd indices";
       for (uint32_t c : {first, first + 1}) {
-        glm::vec3 clo = vec3At(image, root + 8 * c), chi = vec3At(image, root + 8 * c + 3);
+        glm::vec3 clo = vec3At(image, root + 8 * c),
+                  chi = vec3At(image, root + 8 * c + 3);
         for (int k = 0; k < 3; ++k) {
           EXPECT_LE(lo[k], clo[k]);
           EXPECT_GE(hi[k], chi[k]);
@@ -270,7 +281,8 @@ TEST_F(CornellLayout, BvhInvariants) {
     EXPECT_EQ(r, 1);
 }
 
-// A traversal of the words in memory, as a TRaX program would do it, against brute force.
+// A traversal of the words in memory, as a TRaX program would do it, against
+// brute force.
 TEST_F(CornellLayout, TraversalOfTheImageEqualsBruteForce) {
   uint32_t root = slot(TRAX_START_SCENE), tris = slot(TRAX_START_TRIANGLES);
   auto hitTriangle = [&](uint32_t at, glm::vec3 o, glm::vec3 d, float &t) {
@@ -344,18 +356,20 @@ TEST_F(CornellLayout, TraversalOfTheImageEqualsBruteForce) {
 }
 
 TEST_F(CornellLayout, CameraWords) {
-  // cornell.view: eye 278 -549 274, gaze +y, up +z, aperture 0, window [-1,1]^2, distance 2.
+  // cornell.view: eye 278 -549 274, gaze +y, up +z, aperture 0, window
+  // [-1,1]^2, distance 2.
   uint32_t c = slot(TRAX_START_CAMERA);
-  const float expected[34] = {278,  -549, 274,   // eye
-                              277,  -547, 273,   // lower-left corner
-                              2,    0,    0,     // across
-                              0,    0,    2,     // up
-                              0,    1,    0,     // unit gaze
-                              0.5f, 0,    0,     // u = unit u / distance
-                              0,    0,    0.5f,  // v = unit v / distance / aspect
-                              1,    0,    0,     // unit u
-                              0,    0,    1,     // unit v
-                              0,    -1,   1,  -1, 1, 2, 1000};
+  const float expected[34] = {
+      278,  -549, 274,  // eye
+      277,  -547, 273,  // lower-left corner
+      2,    0,    0,    // across
+      0,    0,    2,    // up
+      0,    1,    0,    // unit gaze
+      0.5f, 0,    0,    // u = unit u / distance
+      0,    0,    0.5f, // v = unit v / distance / aspect
+      1,    0,    0,    // unit u
+      0,    0,    1,    // unit v
+      0,    -1,   1,    -1, 1, 2, 1000};
   for (int i = 0; i < 34; ++i)
     EXPECT_EQ(image.getFloat(c + i), expected[i]) << "camera word " << i;
 }
@@ -387,8 +401,9 @@ TEST_F(CornellLayout, ExplainLayoutListsEveryPart) {
   std::ostringstream out;
   explainLayout(image, out);
   std::string text = out.str();
-  for (const char *part : {"frame buffer", "z-buffer", "materials", "BVH nodes", "triangles",
-                           "camera", "light position", "Hammersley table"})
+  for (const char *part :
+       {"frame buffer", "z-buffer", "materials", "BVH nodes", "triangles",
+        "camera", "light position", "Hammersley table"})
     EXPECT_NE(text.find(part), std::string::npos) << part;
   EXPECT_EQ(text.find("skipped"), std::string::npos) << text;
 }

@@ -1,5 +1,6 @@
-// samples/cornell: the Cornell box typed in from the published measurements loads, and a
-// camera ray through the image centre hits the front of the tall block.
+// samples/cornell: the Cornell box typed in from the published measurements
+// loads, and a camera ray through the image centre hits the front of the tall
+// block.
 #include "SceneTestUtil.h"
 #include "trax/scene/BvhTraversal.h"
 #include "trax/scene/ObjLoader.h"
@@ -18,11 +19,13 @@ const std::filesystem::path kSample = TRAX_SAMPLE_CORNELL_DIR;
 
 TEST(SampleCornell, LoadsWithItsMaterials) {
   Model model = loadObj(kSample / "cornell.obj");
-  ASSERT_EQ(model.triangles.size(), 32u); // light, 5 walls, 5 + 5 block faces, as quads
+  ASSERT_EQ(model.triangles.size(),
+            32u); // light, 5 walls, 5 + 5 block faces, as quads
   ASSERT_EQ(model.materials.size(), 4u);
   EXPECT_EQ(model.materials[0].name, "white");
   EXPECT_EQ(model.materials[1].kd, glm::vec3(0.63f, 0.065f, 0.05f));
-  EXPECT_EQ(model.triangles[0].material, 3) << "the light comes first and uses 'light'";
+  EXPECT_EQ(model.triangles[0].material, 3)
+      << "the light comes first and uses 'light'";
   EXPECT_EQ(model.triangles[8].material, 2) << "right wall: green";
 }
 
@@ -59,7 +62,8 @@ TEST(SampleCornell, FullImageFitsTheDefaultMemory) {
   MemoryImage image;
   SceneStats stats = buildSceneMemory(options, image);
   EXPECT_EQ(stats.triangles, 32u);
-  EXPECT_EQ(vec3At(image, image.slot(TRAX_START_LIGHT)), glm::vec3(278.f, 548.f, 279.5f));
+  EXPECT_EQ(vec3At(image, image.slot(TRAX_START_LIGHT)),
+            glm::vec3(278.f, 548.f, 279.5f));
 }
 
 } // namespace

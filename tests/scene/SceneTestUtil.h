@@ -1,4 +1,5 @@
-// Helpers shared by the scene tests: temporary files, reading words back from an image.
+// Helpers shared by the scene tests: temporary files, reading words back from
+// an image.
 #pragma once
 
 #include "trax/MemoryImage.h"
@@ -19,11 +20,13 @@ public:
   TempDir() {
     static int counter = 0;
     path_ = std::filesystem::temp_directory_path() /
-            ("trax-scene-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+            ("trax-scene-test-" + std::to_string(::getpid()) + "-" +
+             std::to_string(counter++));
     std::filesystem::create_directories(path_);
   }
   ~TempDir() { std::filesystem::remove_all(path_); }
-  std::filesystem::path write(const std::string &name, const std::string &text) const {
+  std::filesystem::path write(const std::string &name,
+                              const std::string &text) const {
     std::filesystem::path file = path_ / name;
     std::ofstream(file) << text;
     return file;
@@ -35,7 +38,8 @@ private:
 };
 
 inline glm::vec3 vec3At(const MemoryImage &image, uint32_t address) {
-  return {image.getFloat(address), image.getFloat(address + 1), image.getFloat(address + 2)};
+  return {image.getFloat(address), image.getFloat(address + 1),
+          image.getFloat(address + 2)};
 }
 
 inline int32_t intAt(const MemoryImage &image, uint32_t address) {

@@ -40,20 +40,23 @@ TEST(SlotMask, FrameBufferOnlyProgramParsesNoModel) {
   SceneStats stats = buildSceneMemory(options, image);
   EXPECT_FALSE(stats.modelParsed);
   EXPECT_EQ(image.slot(TRAX_START_FB), uint32_t(TRAX_HEADER_WORDS));
-  EXPECT_EQ(image.slot(TRAX_END_MEMORY), uint32_t(TRAX_HEADER_WORDS) + 16 * 16 * 3);
+  EXPECT_EQ(image.slot(TRAX_END_MEMORY),
+            uint32_t(TRAX_HEADER_WORDS) + 16 * 16 * 3);
   EXPECT_EQ(image.slot(TRAX_START_SCENE), 0u);
   EXPECT_EQ(image.slot(TRAX_START_ZBUFFER), 0u);
   std::ostringstream out;
   explainLayout(image, out);
   EXPECT_NE(out.str().find("skipped"), std::string::npos);
-  EXPECT_NE(out.str().find("Hammersley table (START_HAMMERSLEY not read)"), std::string::npos);
+  EXPECT_NE(out.str().find("Hammersley table (START_HAMMERSLEY not read)"),
+            std::string::npos);
 }
 
 TEST(SlotMask, TrianglesWithoutBvhKeepFileOrder) {
   if (!std::filesystem::exists(kCornell / "CornellBox.obj"))
     GTEST_SKIP();
   SceneOptions options = cornell();
-  options.slotsRead = bits({TRAX_START_FB, TRAX_START_TRIANGLES, TRAX_NUM_TRIANGLES});
+  options.slotsRead =
+      bits({TRAX_START_FB, TRAX_START_TRIANGLES, TRAX_NUM_TRIANGLES});
   MemoryImage image;
   SceneStats stats = buildSceneMemory(options, image);
   EXPECT_TRUE(stats.modelParsed);
@@ -61,7 +64,8 @@ TEST(SlotMask, TrianglesWithoutBvhKeepFileOrder) {
   EXPECT_EQ(image.slot(TRAX_START_SCENE), 0u);
   EXPECT_EQ(image.slot(TRAX_NUM_TRIANGLES), 32u);
   uint32_t tris = image.slot(TRAX_START_TRIANGLES);
-  // The first face of CornellBox.obj is "f 1/1 2/2 4/4": (0 0 0) (552.8 0 0) (549.6 559.2 0).
+  // The first face of CornellBox.obj is "f 1/1 2/2 4/4": (0 0 0) (552.8 0 0)
+  // (549.6 559.2 0).
   EXPECT_EQ(vec3At(image, tris), glm::vec3(0, 0, 0));
   EXPECT_EQ(vec3At(image, tris + 3), glm::vec3(552.8f, 0, 0));
   EXPECT_EQ(vec3At(image, tris + 6), glm::vec3(549.6f, 559.2f, 0));
@@ -90,7 +94,8 @@ TEST(SlotMask, ReadingAPartWithoutItsFileIsAnError) {
     buildSceneMemory(options, image);
     FAIL() << "expected an error";
   } catch (const SceneError &e) {
-    EXPECT_NE(std::string(e.what()).find("--view-file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--view-file"), std::string::npos)
+        << e.what();
   }
   options.slotsRead = bits({TRAX_START_SCENE});
   MemoryImage image2;
@@ -105,7 +110,8 @@ TEST(SlotMask, NoFilesAndNoMaskBuildsTheRest) {
   EXPECT_EQ(image.slot(TRAX_START_CAMERA), 0u);
   uint32_t light = image.slot(TRAX_START_LIGHT);
   ASSERT_NE(light, 0u);
-  EXPECT_EQ(vec3At(image, light), glm::vec3(7.97f, 1.4f, -1.74f)) << "simtrax's default";
+  EXPECT_EQ(vec3At(image, light), glm::vec3(7.97f, 1.4f, -1.74f))
+      << "simtrax's default";
   EXPECT_NE(image.slot(TRAX_START_HAMMERSLEY), 0u);
 }
 
@@ -121,7 +127,8 @@ TEST(SlotMask, BackgroundOptionIsStored) {
   options.background = {0.25f, 0.5f, 0.75f};
   MemoryImage image;
   buildSceneMemory(options, image);
-  EXPECT_EQ(vec3At(image, image.slot(TRAX_START_BG)), glm::vec3(0.25f, 0.5f, 0.75f));
+  EXPECT_EQ(vec3At(image, image.slot(TRAX_START_BG)),
+            glm::vec3(0.25f, 0.5f, 0.75f));
 }
 
 } // namespace

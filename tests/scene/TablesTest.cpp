@@ -27,7 +27,7 @@ TEST(Tables, HammersleyMatchesSimtraxLiterals) {
   const float row0[8] = {0.f, 0.f, 0.f, 0.f, 0.f, 0.f, 0.f, 0.f};
   const float row1[8] = {0.015625f, 0.5f,      0.333333f, 0.6f,
                          0.285714f, 0.636364f, 0.307692f, 0.529412f};
-  const float row7[8] = {0.109375f,  0.875f,     0.555556f,  0.52f,
+  const float row7[8] = {0.109375f,  0.875f,    0.555556f,  0.52f,
                          0.0408163f, 0.727273f, 0.0769231f, 0.882353f};
   const float row13[8] = {0.203125f, 0.6875f,   0.481481f,  0.28f,
                           0.897959f, 0.421488f, 0.0236686f, 0.176471f};

@@ -1,5 +1,6 @@
-// map_Kd textures: loaded with OpenImageIO, stored once each after the materials in
-// simtrax's format (height, width, channels, texels bottom row first).
+// map_Kd textures: loaded with OpenImageIO, stored once each after the
+// materials in simtrax's format (height, width, channels, texels bottom row
+// first).
 #include "SceneTestUtil.h"
 #include "trax/scene/SceneMemory.h"
 
@@ -12,8 +13,8 @@ using namespace trax::scene::testing;
 
 namespace {
 
-void writePng(const std::filesystem::path &file, int width, int height, int channels,
-              const std::vector<uint8_t> &topDown) {
+void writePng(const std::filesystem::path &file, int width, int height,
+              int channels, const std::vector<uint8_t> &topDown) {
   auto out = OIIO::ImageOutput::create(file.string());
   ASSERT_TRUE(out);
   OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
@@ -27,10 +28,12 @@ TEST(Texture, StoredAfterMaterialsBottomRowFirst) {
   // 2 x 2 RGB, top row red green, bottom row blue white.
   writePng(dir.path() / "tex.png", 2, 2, 3,
            {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255});
-  dir.write("m.mtl", "newmtl a\nKd 1 1 1\nmap_Kd -s 2 3 1 -o 0.5 0.25 0 tex.png\n"
-                     "newmtl b\nmap_Ka tex.png\nmap_Kd tex.png\n");
-  auto obj = dir.write("m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n"
-                                "usemtl b\nf 1/1 2/1 3/1\nusemtl nosuch\nf 1 2 3\n");
+  dir.write("m.mtl",
+            "newmtl a\nKd 1 1 1\nmap_Kd -s 2 3 1 -o 0.5 0.25 0 tex.png\n"
+            "newmtl b\nmap_Ka tex.png\nmap_Kd tex.png\n");
+  auto obj =
+      dir.write("m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n"
+                         "usemtl b\nf 1/1 2/1 3/1\nusemtl nosuch\nf 1 2 3\n");
   SceneOptions options;
   options.model = obj;
   options.width = options.height = 4;
@@ -54,10 +57,12 @@ TEST(Texture, StoredAfterMaterialsBottomRowFirst) {
   EXPECT_EQ(image.get(texture), 2u);     // height
   EXPECT_EQ(image.get(texture + 1), 2u); // width
   EXPECT_EQ(image.get(texture + 2), 3u); // channels
-  const uint32_t bottomFirst[12] = {0, 0, 255, 255, 255, 255, 255, 0, 0, 0, 255, 0};
+  const uint32_t bottomFirst[12] = {0,   0, 255, 255, 255, 255,
+                                    255, 0, 0,   0,   255, 0};
   for (int i = 0; i < 12; ++i)
     EXPECT_EQ(image.get(texture + 3 + i), bottomFirst[i]) << i;
-  // Triangles: material b (index 1), then the unknown name gets the grey (index 2).
+  // Triangles: material b (index 1), then the unknown name gets the grey (index
+  // 2).
   uint32_t tris = image.slot(TRAX_START_TRIANGLES);
   std::vector<uint32_t> ids = {image.get(tris + 10), image.get(tris + 11 + 10)};
   std::sort(ids.begin(), ids.end());
@@ -71,7 +76,8 @@ TEST(Texture, UnreadableImageIsAnError) {
   TempDir dir;
   dir.write("bad.png", "this is not a png");
   dir.write("m.mtl", "newmtl a\nmap_Kd bad.png\n");
-  auto obj = dir.write("m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  auto obj =
+      dir.write("m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   SceneOptions options;
   options.model = obj;
   MemoryImage image;
@@ -79,7 +85,8 @@ TEST(Texture, UnreadableImageIsAnError) {
     buildSceneMemory(options, image);
     FAIL() << "expected an error";
   } catch (const std::exception &e) {
-    EXPECT_NE(std::string(e.what()).find("bad.png"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.png"), std::string::npos)
+        << e.what();
   }
 }
 

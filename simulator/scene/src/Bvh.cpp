@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <memory>
 #include <glm/common.hpp>
+#include <memory>
 
 namespace trax::scene {
 
@@ -31,7 +31,8 @@ float Aabb::area() const {
 double Bvh::sahCost(float traversalCost, float intersectionCost) const {
   if (nodes.empty())
     return 0;
-  // Children always follow their parent, so a backward sweep sees children first.
+  // Children always follow their parent, so a backward sweep sees children
+  // first.
   std::vector<double> cost(nodes.size());
   for (size_t i = nodes.size(); i-- > 0;) {
     const BvhNode &n = nodes[i];
@@ -41,22 +42,25 @@ double Bvh::sahCost(float traversalCost, float intersectionCost) const {
     }
     double area = n.bounds.area();
     const BvhNode &l = nodes[n.first], &r = nodes[n.first + 1];
-    cost[i] = traversalCost + (area > 0 ? (l.bounds.area() * cost[n.first] +
-                                           r.bounds.area() * cost[n.first + 1]) /
-                                              area
-                                        : cost[n.first] + cost[n.first + 1]);
+    cost[i] =
+        traversalCost + (area > 0 ? (l.bounds.area() * cost[n.first] +
+                                     r.bounds.area() * cost[n.first + 1]) /
+                                        area
+                                  : cost[n.first] + cost[n.first + 1]);
   }
   return cost[0];
 }
 
 namespace {
 
-constexpr uint32_t kParallelBinning = 1u << 16; // ranges this large bin in parallel
-constexpr uint32_t kParallelSubtrees = 1u << 12; // and build their children in parallel
+constexpr uint32_t kParallelBinning =
+    1u << 16; // ranges this large bin in parallel
+constexpr uint32_t kParallelSubtrees =
+    1u << 12; // and build their children in parallel
 constexpr int kMaxBins = 32;
 
-// A box without default member initialisers, so that arrays of them cost nothing until
-// used (the builder touches only the bins it needs).
+// A box without default member initialisers, so that arrays of them cost
+// nothing until used (the builder touches only the bins it needs).
 struct RawBox {
   float lo[3], hi[3];
   void reset() {
@@ -85,16 +89,16 @@ struct RawBox {
   }
 };
 
-// The builder moves primitives themselves (not indices) so that every pass reads memory
-// in order.
+// The builder moves primitives themselves (not indices) so that every pass
+// reads memory in order.
 struct Prim {
   RawBox box;
   float centre[3];
   uint32_t id;
 };
 
-// A node of the tree while it is built; indices are in allocation order, which depends on
-// thread timing, so the tree is renumbered depth-first afterwards.
+// A node of the tree while it is built; indices are in allocation order, which
+// depends on thread timing, so the tree is renumbered depth-first afterwards.
 struct BuildNode {
   RawBox bounds;
   uint32_t begin, end; // range of prims
@@ -117,8 +121,10 @@ struct Bins {
 class Builder {
 public:
   Builder(std::span<const Aabb> boxes, const BvhBuildOptions &options)
-      : options_(options), bins_(std::clamp(options.bins, 2, kMaxBins)), prims_(boxes.size()),
-        nodes_(std::make_unique_for_overwrite<BuildNode[]>(std::max<size_t>(1, 2 * boxes.size()))) {
+      : options_(options), bins_(std::clamp(options.bins, 2, kMaxBins)),
+        prims_(boxes.size()),
+        nodes_(std::make_unique_for_overwrite<BuildNode[]>(
+            std::max<size_t>(1, 2 * boxes.size()))) {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, boxes.size(), 1 << 14),
                       [&](const tbb::blocked_range<size_t> &r) {
                         for (size_t i = r.begin(); i < r.end(); ++i) {
@@ -126,7 +132,8 @@ public:
                           for (int k = 0; k < 3; ++k) {
                             p.box.lo[k] = boxes[i].min[k];
                             p.box.hi[k] = boxes[i].max[k];
-                            p.centre[k] = (boxes[i].min[k] + boxes[i].max[k]) * 0.5f;
+                            p.centre[k] =
+                                (boxes[i].min[k] + boxes[i].max[k]) * 0.5f;
                           }
                           p.id = static_cast<uint32_t>(i);
                         }
@@ -163,11 +170,12 @@ private:
     };
     RawBox empty;
     empty.reset();
-    return tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14), empty, body,
-                                [](RawBox a, const RawBox &b) {
-                                  a.extend(b);
-                                  return a;
-                                });
+    return tbb::parallel_reduce(
+        tbb::blocked_range<uint32_t>(begin, end, 1u << 14), empty, body,
+        [](RawBox a, const RawBox &b) {
+          a.extend(b);
+          return a;
+        });
   }
 
   RawBox centreBounds(uint32_t begin, uint32_t end) const {
@@ -182,11 +190,12 @@ private:
     RawBox empty;
     empty.reset();
     if (end - begin >= kParallelBinning)
-      return tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14), empty,
-                                  body, [](RawBox a, const RawBox &b) {
-                                    a.extend(b);
-                                    return a;
-                                  });
+      return tbb::parallel_reduce(
+          tbb::blocked_range<uint32_t>(begin, end, 1u << 14), empty, body,
+          [](RawBox a, const RawBox &b) {
+            a.extend(b);
+            return a;
+          });
     return body(tbb::blocked_range<uint32_t>(begin, end), empty);
   }
 
@@ -194,9 +203,10 @@ private:
     return std::clamp(static_cast<int>((c - lo) * scale), 0, bins_ - 1);
   }
 
-  // Min/max and counts are exact, so merging partial bins in any order gives the same bins.
-  void fillBins(uint32_t begin, uint32_t end, const RawBox &centres, const float scale[3],
-                Bins &out) const {
+  // Min/max and counts are exact, so merging partial bins in any order gives
+  // the same bins.
+  void fillBins(uint32_t begin, uint32_t end, const RawBox &centres,
+                const float scale[3], Bins &out) const {
     auto body = [&](uint32_t from, uint32_t to, Bins &bins) {
       for (uint32_t i = from; i < to; ++i) {
         const Prim &p = prims_[i];
@@ -216,11 +226,14 @@ private:
       const Builder *self;
       const decltype(body) *fill;
       std::unique_ptr<Bins> bins;
-      Partial(const Builder *s, const decltype(body) *f) : self(s), fill(f), bins(new Bins) {
+      Partial(const Builder *s, const decltype(body) *f)
+          : self(s), fill(f), bins(new Bins) {
         bins->reset(s->bins_);
       }
       Partial(Partial &other, tbb::split) : Partial(other.self, other.fill) {}
-      void operator()(const tbb::blocked_range<uint32_t> &r) { (*fill)(r.begin(), r.end(), *bins); }
+      void operator()(const tbb::blocked_range<uint32_t> &r) {
+        (*fill)(r.begin(), r.end(), *bins);
+      }
       void join(const Partial &o) {
         for (int axis = 0; axis < 3; ++axis)
           for (int i = 0; i < self->bins_; ++i) {
@@ -229,7 +242,8 @@ private:
           }
       }
     } partial(this, &body);
-    tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14), partial);
+    tbb::parallel_reduce(tbb::blocked_range<uint32_t>(begin, end, 1u << 14),
+                         partial);
     out = *partial.bins;
   }
 
@@ -290,7 +304,8 @@ private:
       return;
     RawBox centres = centreBounds(node.begin, node.end);
     Split split = findSplit(node, centres);
-    bool worthIt = split.axis >= 0 && split.cost < count * options_.intersectionCost;
+    bool worthIt =
+        split.axis >= 0 && split.cost < count * options_.intersectionCost;
     if (!worthIt && count <= static_cast<uint32_t>(options_.maxLeafSize))
       return;
 
@@ -302,7 +317,9 @@ private:
       float scale = bins_ / (centres.hi[axis] - centres.lo[axis]);
       middle = static_cast<uint32_t>(
           std::partition(prims_.begin() + node.begin, prims_.begin() + node.end,
-                         [&](const Prim &p) { return binOf(p.centre[axis], lo, scale) < bin; }) -
+                         [&](const Prim &p) {
+                           return binOf(p.centre[axis], lo, scale) < bin;
+                         }) -
           prims_.begin());
       leftBounds = split.left;
       rightBounds = split.right;
@@ -329,9 +346,10 @@ private:
     }
   }
 
-  // simtrax's numbering: a node's two children take the next free pair, then the left
-  // subtree is numbered completely before the right one.
-  void flatten(uint32_t buildIndex, uint32_t index, uint32_t &nextFree, Bvh &bvh) const {
+  // simtrax's numbering: a node's two children take the next free pair, then
+  // the left subtree is numbered completely before the right one.
+  void flatten(uint32_t buildIndex, uint32_t index, uint32_t &nextFree,
+               Bvh &bvh) const {
     const BuildNode &node = nodes_[buildIndex];
     BvhNode &out = bvh.nodes[index];
     out.bounds = node.bounds.aabb();

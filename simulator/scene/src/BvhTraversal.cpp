@@ -29,12 +29,14 @@ bool intersectTriangle(const TrianglePoints &tri, const glm::vec3 &origin,
 
 namespace {
 
-bool hitsBox(const Aabb &box, const glm::vec3 &origin, const glm::vec3 &inverse, float tMax) {
+bool hitsBox(const Aabb &box, const glm::vec3 &origin, const glm::vec3 &inverse,
+             float tMax) {
   float t0 = 0, t1 = tMax;
   for (int axis = 0; axis < 3; ++axis) {
     float a = (box.min[axis] - origin[axis]) * inverse[axis];
     float b = (box.max[axis] - origin[axis]) * inverse[axis];
-    if (std::isnan(a) || std::isnan(b)) // origin on a slab plane of a zero direction
+    if (std::isnan(a) ||
+        std::isnan(b)) // origin on a slab plane of a zero direction
       continue;
     if (a > b)
       std::swap(a, b);
@@ -52,8 +54,8 @@ void consider(RayHit &best, int64_t index, float t) {
 } // namespace
 
 RayHit closestHit(const Bvh &bvh, std::span<const TrianglePoints> triangles,
-                  const glm::vec3 &origin, const glm::vec3 &direction, float tMin, float tMax,
-                  TraversalStats *stats) {
+                  const glm::vec3 &origin, const glm::vec3 &direction,
+                  float tMin, float tMax, TraversalStats *stats) {
   RayHit best{-1, tMax};
   if (bvh.nodes.empty())
     return {};
@@ -65,9 +67,11 @@ RayHit closestHit(const Bvh &bvh, std::span<const TrianglePoints> triangles,
     const BvhNode &node = bvh.nodes[stack[--top]];
     if (stats)
       ++stats->nodesVisited;
-    // Grow the box by a relative margin so that rounding never loses a hit on its face.
+    // Grow the box by a relative margin so that rounding never loses a hit on
+    // its face.
     Aabb grown = node.bounds;
-    glm::vec3 margin = (glm::abs(grown.min) + glm::abs(grown.max)) * 1e-6f + 1e-30f;
+    glm::vec3 margin =
+        (glm::abs(grown.min) + glm::abs(grown.max)) * 1e-6f + 1e-30f;
     grown.min -= margin;
     grown.max += margin;
     if (!hitsBox(grown, origin, inverse, best.t))
@@ -78,7 +82,8 @@ RayHit closestHit(const Bvh &bvh, std::span<const TrianglePoints> triangles,
         if (stats)
           ++stats->trianglesTested;
         float t;
-        if (intersectTriangle(triangles[id], origin, direction, tMin, t) && t <= best.t)
+        if (intersectTriangle(triangles[id], origin, direction, tMin, t) &&
+            t <= best.t)
           consider(best, id, t);
       }
     } else if (top + 2 <= 128) {
@@ -89,12 +94,14 @@ RayHit closestHit(const Bvh &bvh, std::span<const TrianglePoints> triangles,
   return best.triangle < 0 ? RayHit{} : best;
 }
 
-RayHit closestHitBruteForce(std::span<const TrianglePoints> triangles, const glm::vec3 &origin,
-                            const glm::vec3 &direction, float tMin, float tMax) {
+RayHit closestHitBruteForce(std::span<const TrianglePoints> triangles,
+                            const glm::vec3 &origin, const glm::vec3 &direction,
+                            float tMin, float tMax) {
   RayHit best{-1, tMax};
   for (size_t i = 0; i < triangles.size(); ++i) {
     float t;
-    if (intersectTriangle(triangles[i], origin, direction, tMin, t) && t <= best.t)
+    if (intersectTriangle(triangles[i], origin, direction, tMin, t) &&
+        t <= best.t)
       consider(best, static_cast<int64_t>(i), t);
   }
   return best.triangle < 0 ? RayHit{} : best;

@@ -15,7 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Finds or loads the texture `name` (as spelled in `mtl`), sharing identical names.
+// Finds or loads the texture `name` (as spelled in `mtl`), sharing identical
+// names.
 int32_t textureIndex(Model &model, const fs::path &mtl, const std::string &name,
                      const ObjLoadOptions &options) {
   if (name.empty() || !options.loadTextures)
@@ -25,14 +26,17 @@ int32_t textureIndex(Model &model, const fs::path &mtl, const std::string &name,
       return static_cast<int32_t>(i);
   std::string path = name;
   std::replace(path.begin(), path.end(), '\\', '/');
-  fs::path file = fs::path(path).is_absolute() ? fs::path(path) : mtl.parent_path() / path;
+  fs::path file =
+      fs::path(path).is_absolute() ? fs::path(path) : mtl.parent_path() / path;
   model.textures.push_back(detail::loadTexture(file));
   model.textures.back().name = name;
   return static_cast<int32_t>(model.textures.size() - 1);
 }
 
-TextureMap textureMap(Model &model, const fs::path &mtl, const std::string &name,
-                      const tinyobj::texture_option_t &option, const ObjLoadOptions &options) {
+TextureMap textureMap(Model &model, const fs::path &mtl,
+                      const std::string &name,
+                      const tinyobj::texture_option_t &option,
+                      const ObjLoadOptions &options) {
   TextureMap map;
   map.texture = textureIndex(model, mtl, name, options);
   if (map.texture >= 0) {
@@ -44,7 +48,8 @@ TextureMap textureMap(Model &model, const fs::path &mtl, const std::string &name
   return map;
 }
 
-void loadMaterials(Model &model, const fs::path &mtl, const ObjLoadOptions &options) {
+void loadMaterials(Model &model, const fs::path &mtl,
+                   const ObjLoadOptions &options) {
   std::ifstream in(mtl);
   if (!in)
     throw SceneError(mtl, 0, "cannot open file");
@@ -61,9 +66,12 @@ void loadMaterials(Model &model, const fs::path &mtl, const ObjLoadOptions &opti
     material.ka = {m.ambient[0], m.ambient[1], m.ambient[2]};
     material.kd = {m.diffuse[0], m.diffuse[1], m.diffuse[2]};
     material.ks = {m.specular[0], m.specular[1], m.specular[2]};
-    material.maps[0] = textureMap(model, mtl, m.ambient_texname, m.ambient_texopt, options);
-    material.maps[1] = textureMap(model, mtl, m.diffuse_texname, m.diffuse_texopt, options);
-    material.maps[2] = textureMap(model, mtl, m.specular_texname, m.specular_texopt, options);
+    material.maps[0] =
+        textureMap(model, mtl, m.ambient_texname, m.ambient_texopt, options);
+    material.maps[1] =
+        textureMap(model, mtl, m.diffuse_texname, m.diffuse_texopt, options);
+    material.maps[2] =
+        textureMap(model, mtl, m.specular_texname, m.specular_texopt, options);
     model.materials.push_back(std::move(material));
   }
 }
@@ -76,9 +84,11 @@ Model loadObj(const fs::path &file, const ObjLoadOptions &options) {
   for (const fs::path &mtl : obj.mtlFiles)
     loadMaterials(model, mtl, options);
   if (model.materials.size() != obj.materialNames.size())
-    throw SceneError(file, 0, "tinyobjloader read " + std::to_string(model.materials.size()) +
-                                  " materials where the .mtl files name " +
-                                  std::to_string(obj.materialNames.size()));
+    throw SceneError(file, 0,
+                     "tinyobjloader read " +
+                         std::to_string(model.materials.size()) +
+                         " materials where the .mtl files name " +
+                         std::to_string(obj.materialNames.size()));
   if (obj.faces.empty())
     throw SceneError(file, 0, "the model has no faces");
 
@@ -86,7 +96,8 @@ Model loadObj(const fs::path &file, const ObjLoadOptions &options) {
   for (const detail::ObjFace &face : obj.faces)
     triangles += face.corners - 2;
   model.triangles.reserve(triangles);
-  auto corner = [&](const detail::ObjFace &face, uint32_t i, Triangle &tri, int slot) {
+  auto corner = [&](const detail::ObjFace &face, uint32_t i, Triangle &tri,
+                    int slot) {
     const detail::ObjCorner &c = obj.corners[face.firstCorner + i];
     tri.positions[slot] = obj.positions[c.position];
     if (c.texCoord >= 0) {

@@ -1,8 +1,9 @@
-// The line-by-line reading of OBJ and MTL text. OBJ geometry is parsed here rather than by
-// tinyobjloader because tinyobjloader 2.0rc10 drops the third texture coordinate (which
-// simtrax stores) and accepts bad input silently; every problem is reported with its file and
-// line: unknown keywords, malformed or non-finite numbers, out-of-range face indices, missing
-// files. MTL files are checked here and then parsed by tinyobjloader.
+// The line-by-line reading of OBJ and MTL text. OBJ geometry is parsed here
+// rather than by tinyobjloader because tinyobjloader 2.0rc10 drops the third
+// texture coordinate (which simtrax stores) and accepts bad input silently;
+// every problem is reported with its file and line: unknown keywords, malformed
+// or non-finite numbers, out-of-range face indices, missing files. MTL files
+// are checked here and then parsed by tinyobjloader.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -16,7 +17,8 @@ namespace trax::scene::detail {
 
 struct MtlSummary {
   std::vector<std::string> materialNames; // newmtl, in order
-  std::vector<std::filesystem::path> textureFiles; // map_Ka/map_Kd/map_Ks files referenced
+  std::vector<std::filesystem::path>
+      textureFiles; // map_Ka/map_Kd/map_Ks files referenced
 };
 
 // One corner of a face: 0-based indices, -1 where the face gives none.
@@ -26,7 +28,8 @@ struct ObjCorner {
 
 struct ObjFace {
   uint32_t firstCorner = 0, corners = 0;
-  int32_t material = 0; // simtrax's index; -1 until resolved to the grey default
+  int32_t material =
+      0; // simtrax's index; -1 until resolved to the grey default
 };
 
 struct ObjText {

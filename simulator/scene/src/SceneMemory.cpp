@@ -21,7 +21,8 @@ double secondsSince(Clock::time_point start) {
 
 // Which parts the program can reach, from the header slots it reads.
 struct Needs {
-  bool nodes, triangles, texCoords, normals, materials, costs, subtreeSizes, rotatedFlags;
+  bool nodes, triangles, texCoords, normals, materials, costs, subtreeSizes,
+      rotatedFlags;
   bool zBuffer, camera, background, light, permutation, hammersley;
 
   explicit Needs(const std::optional<uint64_t> &mask) {
@@ -29,12 +30,12 @@ struct Needs {
     costs = reads(kSlotStartCosts);
     subtreeSizes = reads(kSlotStartSubtreeSizes);
     rotatedFlags = reads(kSlotStartRotatedFlags);
-    nodes = reads(TRAX_START_SCENE) || reads(TRAX_NUM_NODES) || costs || subtreeSizes ||
-            rotatedFlags || reads(kSlotStartParentPointers);
+    nodes = reads(TRAX_START_SCENE) || reads(TRAX_NUM_NODES) || costs ||
+            subtreeSizes || rotatedFlags || reads(kSlotStartParentPointers);
     texCoords = reads(TRAX_START_TEX_COORDS);
     normals = reads(kSlotStartVertexNormals);
-    triangles = nodes || reads(TRAX_START_TRIANGLES) || reads(TRAX_NUM_TRIANGLES) ||
-                texCoords || normals;
+    triangles = nodes || reads(TRAX_START_TRIANGLES) ||
+                reads(TRAX_NUM_TRIANGLES) || texCoords || normals;
     materials = reads(TRAX_START_MATLS) || reads(TRAX_NUM_MATLS);
     zBuffer = reads(TRAX_START_ZBUFFER);
     camera = reads(TRAX_START_CAMERA);
@@ -54,8 +55,8 @@ public:
   SceneStats write() {
     checkFilesGiven();
     writeHeaderValues();
-    uint32_t frame = image_.allocate("frame buffer",
-                                     static_cast<uint32_t>(pixels() * 3));
+    uint32_t frame =
+        image_.allocate("frame buffer", static_cast<uint32_t>(pixels() * 3));
     image_.setSlot(TRAX_START_FB, frame);
     return writeParts();
   }
@@ -64,7 +65,8 @@ public:
   SceneStats addParts() {
     checkFilesGiven();
     if (image_.slot(TRAX_START_FB) == 0 || image_.parts().empty())
-      throw SceneError("internal: addSceneParts needs the frame buffer allocated first");
+      throw SceneError(
+          "internal: addSceneParts needs the frame buffer allocated first");
     writeHeaderValues();
     return writeParts();
   }
@@ -85,8 +87,8 @@ private:
 
   uint64_t pixels() const { return uint64_t(options_.width) * options_.height; }
 
-  // A program that reads a part needs the file it comes from; without a slot mask the part
-  // is simply left out.
+  // A program that reads a part needs the file it comes from; without a slot
+  // mask the part is simply left out.
   void checkFilesGiven() const {
     if (options_.width <= 0 || options_.height <= 0)
       throw SceneError("the image size must be positive, got " +
@@ -95,27 +97,34 @@ private:
     if (!options_.slotsRead)
       return;
     if (needs_.model() && !options_.model)
-      throw SceneError("the program reads the scene (BVH, triangles or materials) but no "
-                       "--model was given");
+      throw SceneError(
+          "the program reads the scene (BVH, triangles or materials) but no "
+          "--model was given");
     if (needs_.camera && !options_.viewFile)
-      throw SceneError("the program reads START_CAMERA but no --view-file was given");
+      throw SceneError(
+          "the program reads START_CAMERA but no --view-file was given");
   }
 
   void writeHeaderValues() {
     image_.setSlot(0, 0);
     image_.setSlot(TRAX_XRES, static_cast<uint32_t>(options_.width));
-    image_.setSlotFloat(TRAX_INV_XRES, 1.f / static_cast<float>(options_.width));
+    image_.setSlotFloat(TRAX_INV_XRES,
+                        1.f / static_cast<float>(options_.width));
     image_.setSlotFloat(TRAX_F_XRES, static_cast<float>(options_.width));
     image_.setSlot(TRAX_YRES, static_cast<uint32_t>(options_.height));
-    image_.setSlotFloat(TRAX_INV_YRES, 1.f / static_cast<float>(options_.height));
+    image_.setSlotFloat(TRAX_INV_YRES,
+                        1.f / static_cast<float>(options_.height));
     image_.setSlotFloat(TRAX_F_YRES, static_cast<float>(options_.height));
-    image_.setSlot(TRAX_MEM_SIZE, static_cast<uint32_t>(options_.memoryWords - 1));
+    image_.setSlot(TRAX_MEM_SIZE,
+                   static_cast<uint32_t>(options_.memoryWords - 1));
     image_.setSlot(TRAX_RAY_DEPTH, static_cast<uint32_t>(options_.rayDepth));
-    image_.setSlot(TRAX_NUM_SAMPLES, static_cast<uint32_t>(options_.numSamples));
+    image_.setSlot(TRAX_NUM_SAMPLES,
+                   static_cast<uint32_t>(options_.numSamples));
     image_.setSlotFloat(TRAX_EPSILON, options_.epsilon);
     int threads = std::max(options_.numThreads, 1);
     image_.setSlot(kSlotRotationLog2,
-                   static_cast<uint32_t>(static_cast<int>(std::log2(static_cast<float>(threads)))));
+                   static_cast<uint32_t>(static_cast<int>(
+                       std::log2(static_cast<float>(threads)))));
     image_.setSlot(kSlotRotationThreads, static_cast<uint32_t>(threads));
     image_.setSlot(kSlotStartAltBvh, static_cast<uint32_t>(-1));
     image_.setSlot(kSlotStartSubtreeIds, static_cast<uint32_t>(-1));
@@ -129,16 +138,18 @@ private:
       image_.skip("z-buffer (START_ZBUFFER not read)");
       return;
     }
-    uint32_t start = image_.allocate("z-buffer", static_cast<uint32_t>(pixels()));
+    uint32_t start =
+        image_.allocate("z-buffer", static_cast<uint32_t>(pixels()));
     for (uint32_t i = 0; i < pixels(); ++i)
       image_.setFloat(start + i, 1000000.f);
     image_.setSlot(TRAX_START_ZBUFFER, start);
   }
 
   void skipModel(const std::string &why) {
-    for (const char *part : {"materials", "BVH nodes", "triangles", "texture coordinates",
-                             "vertex normals", "BVH SAH costs", "BVH subtree sizes",
-                             "BVH rotated flags"})
+    for (const char *part :
+         {"materials", "BVH nodes", "triangles", "texture coordinates",
+          "vertex normals", "BVH SAH costs", "BVH subtree sizes",
+          "BVH rotated flags"})
       image_.skip(std::string(part) + " (" + why + ")");
   }
 
@@ -162,8 +173,9 @@ private:
     else
       image_.skip("materials (START_MATLS not read)");
 
-    // simtrax leaves one word after the materials, then aligns the nodes so that the root
-    // starts on an 8-word boundary strictly after that word (8 - pos % 8, i.e. 1..8 words).
+    // simtrax leaves one word after the materials, then aligns the nodes so
+    // that the root starts on an 8-word boundary strictly after that word (8 -
+    // pos % 8, i.e. 1..8 words).
     pad(1);
     pad(8 - image_.size() % 8);
 
@@ -185,21 +197,25 @@ private:
 
     uint32_t nodes = 0;
     if (needs_.nodes)
-      nodes = image_.allocate("BVH nodes",
-                              static_cast<uint32_t>(bvh.nodes.size() * kNodeWords));
+      nodes = image_.allocate(
+          "BVH nodes", static_cast<uint32_t>(bvh.nodes.size() * kNodeWords));
     else
       image_.skip("BVH nodes (START_SCENE not read)");
     uint32_t triangles = image_.allocate(
-        "triangles", static_cast<uint32_t>(model.triangles.size() * kTriangleWords));
+        "triangles",
+        static_cast<uint32_t>(model.triangles.size() * kTriangleWords));
     if (needs_.nodes)
       writeNodes(bvh, nodes, triangles);
     writeTriangles(model, bvh, triangles);
     image_.setSlot(TRAX_START_SCENE, nodes);
     image_.setSlot(TRAX_NUM_NODES, static_cast<uint32_t>(bvh.nodes.size()));
-    image_.setSlot(kSlotStartParentPointers,
-                   nodes ? nodes + static_cast<uint32_t>(bvh.nodes.size() * kNodeWords) : 0);
+    image_.setSlot(
+        kSlotStartParentPointers,
+        nodes ? nodes + static_cast<uint32_t>(bvh.nodes.size() * kNodeWords)
+              : 0);
     image_.setSlot(TRAX_START_TRIANGLES, triangles);
-    image_.setSlot(TRAX_NUM_TRIANGLES, static_cast<uint32_t>(model.triangles.size()));
+    image_.setSlot(TRAX_NUM_TRIANGLES,
+                   static_cast<uint32_t>(model.triangles.size()));
 
     writeCornerAttributes(model, bvh, needs_.texCoords, "texture coordinates",
                           TRAX_START_TEX_COORDS, &Triangle::texCoords);
@@ -210,7 +226,8 @@ private:
 
   void writeMaterials(const Model &model) {
     std::vector<Material> materials = model.materials;
-    Material grey; // simtrax's default for faces whose usemtl names no known material
+    Material grey; // simtrax's default for faces whose usemtl names no known
+                   // material
     grey.ka = grey.kd = grey.ks = glm::vec3(static_cast<float>(0.78));
     materials.push_back(grey);
     uint32_t start = image_.allocate(
@@ -218,12 +235,14 @@ private:
     image_.setSlot(TRAX_START_MATLS, start);
     image_.setSlot(TRAX_NUM_MATLS, static_cast<uint32_t>(materials.size()));
 
-    // Texture images follow all the materials, each once, in order of first use.
+    // Texture images follow all the materials, each once, in order of first
+    // use.
     std::vector<uint32_t> textureAddress(model.textures.size(), 0);
     for (const Material &m : materials)
       for (const TextureMap &map : m.maps)
         if (map.texture >= 0 && textureAddress[map.texture] == 0)
-          textureAddress[map.texture] = writeTexture(model.textures[map.texture]);
+          textureAddress[map.texture] =
+              writeTexture(model.textures[map.texture]);
     stats_.textures = model.textures.size();
 
     for (size_t i = 0; i < materials.size(); ++i) {
@@ -242,12 +261,14 @@ private:
     }
   }
 
-  // height, width, channels, then each texel's channels in the order simtrax's reversed
-  // TGA bytes give: R G B for colour, A R G B with alpha; one word per 8-bit channel.
+  // height, width, channels, then each texel's channels in the order simtrax's
+  // reversed TGA bytes give: R G B for colour, A R G B with alpha; one word per
+  // 8-bit channel.
   uint32_t writeTexture(const Texture &texture) {
     uint64_t texels = uint64_t(texture.width) * texture.height;
-    uint32_t start = image_.allocate("texture " + texture.name,
-                                     static_cast<uint32_t>(3 + texels * texture.channels));
+    uint32_t start =
+        image_.allocate("texture " + texture.name,
+                        static_cast<uint32_t>(3 + texels * texture.channels));
     image_.set(start, static_cast<uint32_t>(texture.height));
     image_.set(start + 1, static_cast<uint32_t>(texture.width));
     image_.set(start + 2, static_cast<uint32_t>(texture.channels));
@@ -268,15 +289,17 @@ private:
       uint32_t at = start + static_cast<uint32_t>(i * kNodeWords);
       for (int c = 0; c < 3; ++c)
         image_.setFloat(at + c, node.bounds.min[c]);
-      for (int c = 0; c < 3; ++c) // simtrax widens every box so that none is flat
+      for (int c = 0; c < 3;
+           ++c) // simtrax widens every box so that none is flat
         image_.setFloat(at + 3 + c, node.bounds.max[c] + 0.001f);
       image_.set(at + 6, static_cast<uint32_t>(node.count));
-      image_.set(at + 7, node.isLeaf() ? triangles + node.first * kTriangleWords : node.first);
+      image_.set(at + 7, node.isLeaf() ? triangles + node.first * kTriangleWords
+                                       : node.first);
     }
   }
 
-  // Triangles in leaf order; the object id is the position in that order, as simtrax
-  // renumbers it.
+  // Triangles in leaf order; the object id is the position in that order, as
+  // simtrax renumbers it.
   void writeTriangles(const Model &model, const Bvh &bvh, uint32_t start) {
     for (size_t i = 0; i < bvh.order.size(); ++i) {
       const Triangle &tri = model.triangles[bvh.order[i]];
@@ -314,9 +337,10 @@ private:
     if (haveNodes && needs_.costs) {
       uint32_t start = image_.allocate("BVH SAH costs", count);
       for (uint32_t i = 0; i < count; ++i)
-        image_.setFloat(start + i, bvh.nodes[i].isLeaf()
-                                       ? bvh.nodes[i].count * options_.bvh.intersectionCost
-                                       : 0.0f);
+        image_.setFloat(start + i,
+                        bvh.nodes[i].isLeaf()
+                            ? bvh.nodes[i].count * options_.bvh.intersectionCost
+                            : 0.0f);
       image_.setSlot(kSlotStartCosts, start);
     } else {
       image_.skip("BVH SAH costs (not read)");
@@ -334,21 +358,25 @@ private:
       image_.skip("BVH subtree sizes (not read)");
     }
     if (haveNodes && needs_.rotatedFlags)
-      image_.setSlot(kSlotStartRotatedFlags, image_.allocate("BVH rotated flags", count));
+      image_.setSlot(kSlotStartRotatedFlags,
+                     image_.allocate("BVH rotated flags", count));
     else
       image_.skip("BVH rotated flags (not read)");
   }
 
   void writeCamera() {
     if (!needs_.camera || !options_.viewFile) {
-      image_.skip(std::string("camera (") +
-                  (options_.viewFile ? "START_CAMERA not read" : "no --view-file") + ")");
+      image_.skip(
+          std::string("camera (") +
+          (options_.viewFile ? "START_CAMERA not read" : "no --view-file") +
+          ")");
       return;
     }
     View view = readViewFile(*options_.viewFile);
     pad(1); // simtrax starts the camera one word after the scene data
     uint32_t start = image_.allocate("camera", kCameraWords);
-    std::array<float, kCameraWords> words = cameraWords(view, options_.farValue);
+    std::array<float, kCameraWords> words =
+        cameraWords(view, options_.farValue);
     for (int i = 0; i < kCameraWords; ++i)
       image_.setFloat(start + i, words[i]);
     image_.setSlot(TRAX_START_CAMERA, start);
@@ -365,8 +393,8 @@ private:
       image_.skip("background colour (START_BG not read)");
     }
     if (needs_.light) {
-      glm::vec3 light =
-          options_.lightFile ? readLightFile(*options_.lightFile) : options_.defaultLight;
+      glm::vec3 light = options_.lightFile ? readLightFile(*options_.lightFile)
+                                           : options_.defaultLight;
       uint32_t start = image_.allocate("light position", 3);
       for (int c = 0; c < 3; ++c)
         image_.setFloat(start + c, light[c]);
@@ -402,7 +430,8 @@ private:
   void finish() {
     uint32_t end = image_.size();
     image_.setSlot(TRAX_END_MEMORY, end);
-    // simtrax seeds a free-memory queue: head and tail pointers just past END_MEMORY.
+    // simtrax seeds a free-memory queue: head and tail pointers just past
+    // END_MEMORY.
     uint32_t queue = image_.allocate("free-memory queue head and tail", 2);
     image_.set(queue, end + 2);
     image_.set(queue + 1, end + 2);
@@ -423,22 +452,26 @@ private:
 SceneStats buildSceneMemory(const SceneOptions &options, MemoryImage &image) {
   auto start = Clock::now();
   SceneStats stats = LayoutWriter(options, image).write();
-  stats.layoutSeconds = secondsSince(start) - stats.parseSeconds - stats.bvhSeconds;
+  stats.layoutSeconds =
+      secondsSince(start) - stats.parseSeconds - stats.bvhSeconds;
   return stats;
 }
 
 SceneStats addSceneParts(const SceneOptions &options, MemoryImage &image) {
   auto start = Clock::now();
   SceneStats stats = LayoutWriter(options, image).addParts();
-  stats.layoutSeconds = secondsSince(start) - stats.parseSeconds - stats.bvhSeconds;
+  stats.layoutSeconds =
+      secondsSince(start) - stats.parseSeconds - stats.bvhSeconds;
   return stats;
 }
 
 void explainLayout(const MemoryImage &image, std::ostream &out) {
-  out << std::left << std::setw(48) << "part" << std::setw(9) << "status" << std::right
-      << std::setw(12) << "address" << std::setw(12) << "words" << "\n";
-  out << std::left << std::setw(48) << "header" << std::setw(9) << "built" << std::right
-      << std::setw(12) << 0 << std::setw(12) << TRAX_HEADER_WORDS << "\n";
+  out << std::left << std::setw(48) << "part" << std::setw(9) << "status"
+      << std::right << std::setw(12) << "address" << std::setw(12) << "words"
+      << "\n";
+  out << std::left << std::setw(48) << "header" << std::setw(9) << "built"
+      << std::right << std::setw(12) << 0 << std::setw(12) << TRAX_HEADER_WORDS
+      << "\n";
   for (const MemoryPart &part : image.parts()) {
     out << std::left << std::setw(48) << part.name << std::setw(9)
         << (part.built ? "built" : "skipped") << std::right;

@@ -17,11 +17,13 @@ Texture loadTexture(const std::filesystem::path &file) {
   texture.channels = spec.nchannels;
   if (texture.channels == 2 || texture.channels > 4 || texture.channels < 1)
     throw SceneError(file, 0,
-                     "unsupported texture with " + std::to_string(texture.channels) +
+                     "unsupported texture with " +
+                         std::to_string(texture.channels) +
                          " channels (1, 3 or 4 are supported)");
   size_t rowBytes = static_cast<size_t>(texture.width) * texture.channels;
   std::vector<uint8_t> topDown(rowBytes * texture.height);
-  if (!input->read_image(0, 0, 0, texture.channels, OIIO::TypeDesc::UINT8, topDown.data()))
+  if (!input->read_image(0, 0, 0, texture.channels, OIIO::TypeDesc::UINT8,
+                         topDown.data()))
     throw SceneError(file, 0, "cannot read texture: " + input->geterror());
   texture.texels.resize(topDown.size());
   for (int y = 0; y < texture.height; ++y)

@@ -32,10 +32,12 @@ std::vector<float> readNumbers(const fs::path &file, size_t count) {
       if (end == token.c_str() || *end != '\0')
         throw SceneError(file, lineNumber, "'" + token + "' is not a number");
       if (!std::isfinite(value))
-        throw SceneError(file, lineNumber, "'" + token + "' is not a finite number");
+        throw SceneError(file, lineNumber,
+                         "'" + token + "' is not a finite number");
       if (numbers.size() == count)
         throw SceneError(file, lineNumber,
-                         "more than the " + std::to_string(count) + " numbers expected");
+                         "more than the " + std::to_string(count) +
+                             " numbers expected");
       numbers.push_back(value);
     }
   }
@@ -83,11 +85,14 @@ View readViewFile(const fs::path &file) {
     throw SceneError(file, 0, "the up vector (numbers 7-9) is zero");
   D3 side = cross(toD3(view.up), toD3(view.gaze));
   if (side.x * side.x + side.y * side.y + side.z * side.z == 0)
-    throw SceneError(file, 0, "the up vector is parallel to the gaze direction");
+    throw SceneError(file, 0,
+                     "the up vector is parallel to the gaze direction");
   if (view.left == view.right || view.bottom == view.top)
-    throw SceneError(file, 0, "the image plane window (left right bottom top) is empty");
+    throw SceneError(file, 0,
+                     "the image plane window (left right bottom top) is empty");
   if (view.distance == 0)
-    throw SceneError(file, 0, "the distance to the image plane (number 15) is zero");
+    throw SceneError(file, 0,
+                     "the distance to the image plane (number 15) is zero");
   return view;
 }
 
@@ -101,7 +106,8 @@ std::array<float, kCameraWords> cameraWords(const View &view, float far) {
   D3 corner = toD3(view.eye) + double(view.left) * u + double(view.bottom) * v +
               distance * unitGaze;
   D3 uScaled = u / distance;
-  float aspect = (view.right - view.left) / (view.top - view.bottom); // float, as simtrax
+  float aspect =
+      (view.right - view.left) / (view.top - view.bottom); // float, as simtrax
   D3 vScaled = unit(cross(uScaled, gaze)) / distance / double(aspect);
   D3 across = double(view.right - view.left) * u;
   D3 up = double(view.top - view.bottom) * v;

@@ -21,31 +21,43 @@ struct SceneArgs {
 void addSceneOptions(CLI::App &app, Options &o) {
   auto args = std::make_shared<SceneArgs>();
   const char *group = "Scene";
-  app.add_option("--model", args->model, "scene model (.obj, with its .mtl and textures)")
+  app.add_option("--model", args->model,
+                 "scene model (.obj, with its .mtl and textures)")
       ->group(group);
-  app.add_option("--view-file", args->viewFile,
-                 "camera: eye, gaze, up, aperture, left right bottom top, distance")
+  app.add_option(
+         "--view-file", args->viewFile,
+         "camera: eye, gaze, up, aperture, left right bottom top, distance")
       ->group(group);
-  app.add_option("--light-file", args->lightFile, "point light position: x y z")->group(group);
-  app.add_option("--ray-depth", args->rayDepth, "RAY_DEPTH header slot (default 1)")
+  app.add_option("--light-file", args->lightFile, "point light position: x y z")
+      ->group(group);
+  app.add_option("--ray-depth", args->rayDepth,
+                 "RAY_DEPTH header slot (default 1)")
       ->check(CLI::Range(0, 1 << 20))
       ->group(group);
-  app.add_option("--num-samples", args->numSamples, "NUM_SAMPLES header slot (default 1)")
+  app.add_option("--num-samples", args->numSamples,
+                 "NUM_SAMPLES header slot (default 1)")
       ->check(CLI::Range(0, 1 << 20))
       ->group(group);
-  app.add_option("--epsilon", args->epsilon, "EPSILON header slot (default 1e-4)")->group(group);
-  app.add_option("--far-value", args->farValue, "camera far distance (default 1000)")
+  app.add_option("--epsilon", args->epsilon,
+                 "EPSILON header slot (default 1e-4)")
       ->group(group);
-  app.add_option("--background", args->background, "background colour r g b (default 1 1 1)")
+  app.add_option("--far-value", args->farValue,
+                 "camera far distance (default 1000)")
+      ->group(group);
+  app.add_option("--background", args->background,
+                 "background colour r g b (default 1 1 1)")
       ->expected(3)
       ->group(group);
-  app.add_flag("--no-scene", args->noScene, "ignore --model, --view-file and --light-file")
+  app.add_flag("--no-scene", args->noScene,
+               "ignore --model, --view-file and --light-file")
       ->group(group);
   app.add_flag("--explain-layout", o.explainLayout,
-               "print each global-memory part (built or skipped, address, words) and exit")
+               "print each global-memory part (built or skipped, address, "
+               "words) and exit")
       ->group(group);
 
-  o.imageParts.push_back([&o, args](MemoryImage &image, const sim::Program &program) {
+  o.imageParts.push_back([&o, args](MemoryImage &image,
+                                    const sim::Program &program) {
     scene::SceneOptions s;
     if (!args->noScene) {
       if (!args->model.empty())
@@ -61,20 +73,22 @@ void addSceneOptions(CLI::App &app, Options &o) {
     s.numSamples = args->numSamples;
     s.epsilon = args->epsilon;
     s.farValue = args->farValue;
-    s.background = {args->background[0], args->background[1], args->background[2]};
+    s.background = {args->background[0], args->background[1],
+                    args->background[2]};
     s.numTMs = static_cast<int>(o.chip.tms);
     s.numThreads = static_cast<int>(o.chip.tms * o.chip.tps);
     s.memoryWords = o.chip.globalWords;
     s.slotsRead = program.slotMask;
     scene::SceneStats stats = scene::addSceneParts(s, image);
     if (stats.modelParsed && !o.quiet && !o.explainLayout)
-      std::fprintf(stderr,
-                   "trax-sim: scene %s: %llu triangles, %llu materials, %llu BVH nodes "
-                   "(parse %.3f s, BVH %.3f s)\n",
-                   args->model.c_str(), static_cast<unsigned long long>(stats.triangles),
-                   static_cast<unsigned long long>(stats.materials),
-                   static_cast<unsigned long long>(stats.nodes), stats.parseSeconds,
-                   stats.bvhSeconds);
+      std::fprintf(
+          stderr,
+          "trax-sim: scene %s: %llu triangles, %llu materials, %llu BVH nodes "
+          "(parse %.3f s, BVH %.3f s)\n",
+          args->model.c_str(), static_cast<unsigned long long>(stats.triangles),
+          static_cast<unsigned long long>(stats.materials),
+          static_cast<unsigned long long>(stats.nodes), stats.parseSeconds,
+          stats.bvhSeconds);
   });
 }
 

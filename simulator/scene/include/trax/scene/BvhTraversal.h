@@ -1,5 +1,5 @@
-// Host-side closest-hit traversal of a Bvh, counting the work it does (for the BVH quality
-// benchmark and for tests that compare against brute force).
+// Host-side closest-hit traversal of a Bvh, counting the work it does (for the
+// BVH quality benchmark and for tests that compare against brute force).
 #pragma once
 
 #include "trax/scene/Bvh.h"
@@ -21,15 +21,17 @@ struct TraversalStats {
   uint64_t nodesVisited = 0, trianglesTested = 0;
 };
 
-// Moller-Trumbore in float; hits with t in (tMin, tMax) count. Ties keep the lowest index.
+// Moller-Trumbore in float; hits with t in (tMin, tMax) count. Ties keep the
+// lowest index.
 bool intersectTriangle(const TrianglePoints &tri, const glm::vec3 &origin,
                        const glm::vec3 &direction, float tMin, float &t);
 
 RayHit closestHit(const Bvh &bvh, std::span<const TrianglePoints> triangles,
-                  const glm::vec3 &origin, const glm::vec3 &direction, float tMin, float tMax,
-                  TraversalStats *stats = nullptr);
+                  const glm::vec3 &origin, const glm::vec3 &direction,
+                  float tMin, float tMax, TraversalStats *stats = nullptr);
 
-RayHit closestHitBruteForce(std::span<const TrianglePoints> triangles, const glm::vec3 &origin,
-                            const glm::vec3 &direction, float tMin, float tMax);
+RayHit closestHitBruteForce(std::span<const TrianglePoints> triangles,
+                            const glm::vec3 &origin, const glm::vec3 &direction,
+                            float tMin, float tMax);
 
 } // namespace trax::scene

@@ -1,4 +1,5 @@
-// A triangle model as loaded from OBJ/MTL, before it is laid out in global memory.
+// A triangle model as loaded from OBJ/MTL, before it is laid out in global
+// memory.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -19,7 +20,8 @@ struct Triangle {
 
 // An image as simtrax stores it: rows bottom to top, 8-bit channels.
 struct Texture {
-  std::string name; // as spelled in the .mtl file; identical names share one copy
+  std::string
+      name; // as spelled in the .mtl file; identical names share one copy
   int32_t width = 0, height = 0, channels = 0;
   std::vector<uint8_t> texels; // height * width * channels, row 0 = bottom
 };
@@ -38,7 +40,8 @@ struct Material {
 
 struct Model {
   std::vector<Triangle> triangles;
-  std::vector<Material> materials; // from the .mtl files, in order; no default material
+  std::vector<Material>
+      materials; // from the .mtl files, in order; no default material
   std::vector<Texture> textures;
   bool hasTexCoords = false, hasNormals = false;
 };

@@ -1,4 +1,5 @@
-// The one error type the scene library throws: what went wrong and where (file, line).
+// The one error type the scene library throws: what went wrong and where (file,
+// line).
 #pragma once
 
 #include <filesystem>
@@ -9,8 +10,10 @@ namespace trax::scene {
 
 class SceneError : public std::runtime_error {
 public:
-  // `line` 0 means the message is about the file as a whole (missing, unreadable...).
-  SceneError(const std::filesystem::path &file, int line, const std::string &what)
+  // `line` 0 means the message is about the file as a whole (missing,
+  // unreadable...).
+  SceneError(const std::filesystem::path &file, int line,
+             const std::string &what)
       : std::runtime_error(format(file, line, what)) {}
   explicit SceneError(const std::string &what) : std::runtime_error(what) {}
 

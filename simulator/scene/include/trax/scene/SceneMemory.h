@@ -1,5 +1,5 @@
-// Builds TRaX global memory from a scene, word for word in simtrax's layout (see
-// docs/memory-layout.md), skipping the parts the program never reads.
+// Builds TRaX global memory from a scene, word for word in simtrax's layout
+// (see docs/memory-layout.md), skipping the parts the program never reads.
 #pragma once
 
 #include "trax/MemoryImage.h"
@@ -25,7 +25,8 @@ inline constexpr int kSlotNumInteriorSubtrees = 37;
 inline constexpr int kMaterialWords = 25;
 inline constexpr int kNodeWords = 8;
 inline constexpr int kTriangleWords = 11;
-inline constexpr int kCornerAttributeWords = 9; // texture coordinates or normals per triangle
+inline constexpr int kCornerAttributeWords =
+    9; // texture coordinates or normals per triangle
 
 // What was loaded, for reports and benchmarks.
 struct SceneStats {
@@ -34,16 +35,18 @@ struct SceneStats {
   double parseSeconds = 0, bvhSeconds = 0, layoutSeconds = 0;
 };
 
-// Fills `image` (fresh, header only) and returns what it did. Throws SceneError for bad or
-// missing files, for a program that reads a part whose file was not given, and for a scene
-// larger than options.memoryWords.
+// Fills `image` (fresh, header only) and returns what it did. Throws SceneError
+// for bad or missing files, for a program that reads a part whose file was not
+// given, and for a scene larger than options.memoryWords.
 SceneStats buildSceneMemory(const SceneOptions &options, MemoryImage &image);
 
-// The same, for a caller that has set the header and allocated the frame buffer itself
-// (trax-sim's sim::addFrameBuffer): builds every later part, END_MEMORY and MEM_SIZE.
+// The same, for a caller that has set the header and allocated the frame buffer
+// itself (trax-sim's sim::addFrameBuffer): builds every later part, END_MEMORY
+// and MEM_SIZE.
 SceneStats addSceneParts(const SceneOptions &options, MemoryImage &image);
 
-// trax-sim --explain-layout: one line per part, built or skipped, address and size.
+// trax-sim --explain-layout: one line per part, built or skipped, address and
+// size.
 void explainLayout(const MemoryImage &image, std::ostream &out);
 
 } // namespace trax::scene

@@ -1,5 +1,6 @@
-// Everything the scene loader needs to build global memory: the files and numbers of
-// trax-sim's scene options (simtrax's spelling and defaults) and the program's slot mask.
+// Everything the scene loader needs to build global memory: the files and
+// numbers of trax-sim's scene options (simtrax's spelling and defaults) and the
+// program's slot mask.
 #pragma once
 
 #include "trax/scene/Bvh.h"
@@ -24,11 +25,12 @@ struct SceneOptions {
   glm::vec3 background{1.0f};                     // --background r g b
   // simtrax's light when no --light-file is given (its Sponza default).
   glm::vec3 defaultLight{7.97f, 1.4f, -1.74f};
-  int numTMs = 1;                    // header slot NUM_TMS
-  int numThreads = 1;                // all threads of the chip (simtrax's rotation slots)
-  uint64_t memoryWords = 536870912;  // global memory size; MEM_SIZE = memoryWords - 1
-  // The header slots the program reads (ELF section .trax.slots, bit k = slot k); absent:
-  // build every part the given files allow.
+  int numTMs = 1;     // header slot NUM_TMS
+  int numThreads = 1; // all threads of the chip (simtrax's rotation slots)
+  uint64_t memoryWords =
+      536870912; // global memory size; MEM_SIZE = memoryWords - 1
+  // The header slots the program reads (ELF section .trax.slots, bit k = slot
+  // k); absent: build every part the given files allow.
   std::optional<uint64_t> slotsRead;
   BvhBuildOptions bvh;
 };
