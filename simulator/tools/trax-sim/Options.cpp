@@ -36,6 +36,7 @@ void addOptions(CLI::App &app, Options &o) {
   app.add_flag("--disassemble", o.disassemble, "print the decoded program and exit");
   app.add_flag("-q,--quiet", o.quiet, "no summary on stderr");
   addSceneOptions(app, o);
+  timing::addTimingOptions(app, o.timing);
 }
 
 } // namespace trax::simtool

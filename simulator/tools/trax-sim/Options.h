@@ -4,6 +4,7 @@
 
 #include "trax/MemoryImage.h"
 #include "trax/sim/Machine.h"
+#include "trax/timing/TimingCli.h"
 
 #include <CLI/CLI.hpp>
 #include <functional>
@@ -20,6 +21,7 @@ struct Options {
   sim::ChipConfig chip;
   bool disassemble = false;
   bool quiet = false;
+  timing::TimingCliOptions timing; // --timing and its options (simulator/timing/cli)
   bool explainLayout = false; // --explain-layout (SceneCli.cpp): print the parts, then exit
   // Called in order after the frame buffer is allocated and before END_MEMORY is set; this
   // is where scene parts get built (e.g. by the scene library, from --model etc.).

@@ -36,6 +36,17 @@ int run(const simtool::Options &o) {
     scene::explainLayout(image, std::cout);
     return 0;
   }
+  if (o.timing.active()) {
+    timing::TimingRunFiles files{o.program, o.statsFile, o.quiet, nullptr, o.width * o.height * 3};
+    if (!o.output.empty())
+      files.writeImage = [&](const std::vector<uint32_t> &words) {
+        std::vector<float> rgb(words.size());
+        for (size_t k = 0; k < words.size(); ++k)
+          rgb[k] = std::bit_cast<float>(words[k]);
+        simtool::writeImage(o.output, o.width, o.height, rgb);
+      };
+    return timing::runTimingMode(program, o.chip, image, o.timing, files);
+  }
   sim::Machine machine(program, o.chip, image);
   sim::RunResult result = machine.run([](std::string_view bytes) {
     std::fwrite(bytes.data(), 1, bytes.size(), stdout);
