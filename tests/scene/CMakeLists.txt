@@ -38,10 +38,22 @@ if(TARGET trax-sim AND TARGET trax-mkdemo)
       --view-file ${sample}/cornell.view")
   set_tests_properties(scene.trax-sim.runs-with-scene PROPERTIES PASS_REGULAR_EXPRESSION
     "32 triangles, 5 materials")
+  # A program whose .trax.slots says it reads XRES, YRES, START_FB, START_SCENE, START_CAMERA
+  # and START_LIGHT: no z-buffer, materials, tables, normals or texture coordinates.
+  if(EXISTS ${TRAX_LLVM_TOOLS_DIR}/llvm-objcopy)
+    add_test(NAME scene.trax-sim.slot-mask
+      COMMAND sh -c "$<TARGET_FILE:trax-mkdemo> -o ${demo}.nomask && \
+        ${Python3_EXECUTABLE} -c 'import struct,sys; sys.stdout.buffer.write(struct.pack(\"<Q\", 0x1592))' > ${demo}.mask && \
+        ${TRAX_LLVM_TOOLS_DIR}/llvm-objcopy --add-section .trax.slots=${demo}.mask ${demo}.nomask ${demo}.mask.elf && \
+        $<TARGET_FILE:trax-sim> ${demo}.mask.elf --model ${sample}/cornell.obj \
+        --view-file ${sample}/cornell.view --width 16 --height 8 --explain-layout")
+    set_tests_properties(scene.trax-sim.slot-mask PROPERTIES PASS_REGULAR_EXPRESSION
+      "z-buffer \\(START_ZBUFFER not read\\) +skipped.*materials \\(START_MATLS not read\\) +skipped.*BVH nodes +built.*camera +built.*light position +built.*Hammersley table \\(START_HAMMERSLEY not read\\) +skipped")
+  endif()
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad-face.obj "v 0 0 0\nv 1 0 0\nf 1 2 3\n")
   add_test(NAME scene.trax-sim.bad-model
     COMMAND sh -c "$<TARGET_FILE:trax-mkdemo> -o ${demo}.bad && $<TARGET_FILE:trax-sim> \
-      ${demo}.bad --model ${CMAKE_CURRENT_BINARY_DIR}/bad-face.obj; test $? -eq 2")
+      ${demo}.bad --model ${CMAKE_CURRENT_BINARY_DIR}/bad-face.obj; echo \"exit status $?\"")
   set_tests_properties(scene.trax-sim.bad-model PROPERTIES PASS_REGULAR_EXPRESSION
-    "bad-face.obj:3: vertex index 3 is out of range")
+    "bad-face.obj:3: vertex index 3 is out of range.*exit status 2")
 endif()
