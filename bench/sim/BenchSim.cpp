@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <thread>
 
 using namespace trax;
@@ -33,22 +34,25 @@ int main(int argc, char **argv) {
   std::printf("mandelbrot %ux%u, %u iterations, %u threads (%u TMs x %u TPs)\n", width, height,
               iterations, chip.tms * chip.tps, chip.tms, chip.tps);
   std::printf("native (same binary32 operations, 1 core): %.4f s\n", nativeBest);
-  std::printf("%-13s %14s %10s %14s %18s %14s\n", "host threads", "instructions", "seconds",
-              "M instr/s", "M instr/s/thread", "x native time");
+  std::printf("%-13s %14s %10s %12s %18s %16s %14s\n", "host threads", "instructions",
+              "seconds", "M instr/s", "M instr/s/thread", "M instr/CPU-s", "x native time");
   unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   int status = 0;
   for (unsigned threads : {1u, 2u}) {
     if (threads > cores && threads > 1)
       std::printf("(only %u host cores)\n", cores);
     chip.hostThreads = threads;
-    double best = 1e30;
+    double best = 1e30, bestCpu = 1e30;
     uint64_t instructions = 0;
     for (int r = 0; r < repetitions; ++r) {
       MemoryImage image;
       addFrameBuffer(image, width, height, chip.tms);
       finishImage(image, chip.globalWords);
       Machine machine(program, chip, image);
+      std::clock_t cpu0 = std::clock();
       RunResult result = machine.run([](std::string_view) {});
+      // CPU time of the whole process: shows the cost per instruction even on a busy host.
+      bestCpu = std::min(bestCpu, double(std::clock() - cpu0) / CLOCKS_PER_SEC);
       if (result.fault) {
         std::fprintf(stderr, "%s\n", result.fault->message.c_str());
         return 1;
@@ -62,9 +66,9 @@ int main(int argc, char **argv) {
           status = 1;
     }
     double rate = instructions / best / 1e6;
-    std::printf("%-13u %14llu %10.4f %14.1f %18.1f %14.1f\n", threads,
+    std::printf("%-13u %14llu %10.4f %12.1f %18.1f %16.1f %14.1f\n", threads,
                 static_cast<unsigned long long>(instructions), best, rate, rate / threads,
-                best / nativeBest);
+                instructions / bestCpu / 1e6, best / nativeBest);
   }
   if (status)
     std::fprintf(stderr, "error: the simulated image differs from the native one\n");

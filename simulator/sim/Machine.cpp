@@ -114,6 +114,9 @@ Machine::Machine(const Program &program, const ChipConfig &config, const MemoryI
     throw ConfigError("--num-globals must be between 1 and 65536");
   if (c.localStoreSize % 16 || c.localStoreSize < 1024 || c.localStoreSize > (1u << 30))
     throw ConfigError("--local-store-size must be a multiple of 16 between 1024 and 2^30 bytes");
+  if (uint64_t(c.tms) * c.tps * c.localStoreSize > (uint64_t(64) << 30))
+    throw ConfigError("the local stores of all threads would exceed 64 GiB (--tms x --tps x "
+                      "--local-store-size)");
   if (program.dataEnd + 64 > c.localStoreSize)
     throw ConfigError(program.name + ": the program's data (up to local address " +
                       std::to_string(program.dataEnd) + ") leaves no stack in a local store of " +

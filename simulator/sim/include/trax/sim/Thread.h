@@ -29,7 +29,8 @@ const char *faultKindName(FaultKind kind);
 
 enum class ThreadStatus : uint8_t { Runnable, SyncPending, BarrierWait, SemaphoreWait, Halted, Faulted };
 
-struct ThreadState {
+// Cache-line aligned: host workers run neighbouring threads at the same time.
+struct alignas(64) ThreadState {
   uint32_t regs[NumRegisterSlots] = {}; // regs[SinkRegister] absorbs writes to r0
   uint32_t pc = 0;                      // index into the decoded program
   ThreadStatus status = ThreadStatus::Runnable;
