@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 using namespace trax::scene;
 using namespace trax::scene::testing;
 
@@ -171,6 +173,52 @@ TEST(BadSceneFiles, BinaryGarbageIsRejected) {
   EXPECT_NE(objError(dir, garbage), "");
   auto view = dir.write("g.view", garbage);
   EXPECT_NE(errorOf([&] { readViewFile(view); }), "");
+}
+
+} // namespace
+
+namespace {
+
+// Random byte edits of a valid model: each either loads or throws SceneError
+// with a file:line message, never anything else.
+TEST(BadSceneFiles, MutatedModelsNeverCrash) {
+  TempDir dir;
+  std::string base =
+      "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 1\n"
+      "vn 0 0 1\nusemtl a\nf 1/1/1 2/2/1 3/1/1 4/2/1\nf -1 -2 -3\n";
+  dir.write("m.mtl", "newmtl a\nKa 0.1 0.2 0.3\nKd 1 1 1\nKs 0 0 0\nillum 2\n");
+  const std::string alphabet = "0123456789 -./#\nvfe+x\\\t";
+  std::mt19937 rng(42);
+  int loaded = 0, rejected = 0;
+  for (int round = 0; round < 200; ++round) {
+    std::string text = base;
+    int edits = 1 + round % 4;
+    for (int e = 0; e < edits; ++e) {
+      size_t at = rng() % text.size();
+      switch (rng() % 3) {
+      case 0:
+        text[at] = alphabet[rng() % alphabet.size()];
+        break;
+      case 1:
+        text.erase(at, 1);
+        break;
+      default:
+        text.insert(at, 1, alphabet[rng() % alphabet.size()]);
+      }
+    }
+    auto file = dir.write("model.obj", text);
+    try {
+      Model model = loadObj(file);
+      ++loaded;
+      EXPECT_FALSE(model.triangles.empty());
+    } catch (const SceneError &e) {
+      ++rejected;
+      EXPECT_NE(std::string(e.what()).find("model.obj"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_GT(loaded, 0);
+  EXPECT_GT(rejected, 0);
 }
 
 } // namespace
