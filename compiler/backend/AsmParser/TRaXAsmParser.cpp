@@ -428,6 +428,15 @@ bool TRaXAsmParser::expandPseudo(StringRef Name, SMLoc IDLoc, OperandVector &Ope
     const MCExpr *Sym = Op(2).Imm;
     if (Op(2).modifier() != TRaXMCExpr::VK_TRaX_None)
       return Error(Op(2).getStartLoc(), "'la' takes a plain symbol, not %hi/%lo");
+    int64_t Value;
+    if (Op(2).constant(Value)) { // an absolute address: always the two-instruction form
+      if (Value < 0 || Value > int64_t(UINT32_MAX))
+        return Error(Op(2).getStartLoc(), "address does not fit in 32 bits");
+      emit(Out, IDLoc, TRaX::LUI, {RegOp(1), MCOperand::createImm(uint32_t(Value) >> 12)});
+      emit(Out, IDLoc, TRaX::ADDI,
+           {RegOp(1), RegOp(1), MCOperand::createImm(uint32_t(Value) & 0xfff)});
+      return false;
+    }
     emit(Out, IDLoc, TRaX::LUI,
          {RegOp(1), MCOperand::createExpr(TRaXMCExpr::create(Sym, TRaXMCExpr::VK_TRaX_HI,
                                                              getContext()))});

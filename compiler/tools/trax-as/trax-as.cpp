@@ -19,6 +19,7 @@
 #include "llvm/MC/MCSubtargetInfo.h"
 #include "llvm/MC/MCTargetOptions.h"
 #include "llvm/MC/TargetRegistry.h"
+#include "llvm/Support/FileSystem.h"
 #include "llvm/Support/FormattedStream.h"
 #include "llvm/Support/MemoryBuffer.h"
 #include "llvm/Support/Path.h"
@@ -91,6 +92,8 @@ int main(int argc, char **argv) {
   SrcMgr.setIncludeDirs(IncludeDirs);
 
   MCTargetOptions Options;
+  Options.ShowMCEncoding = ShowEncoding;
+  Options.AsmVerbose = true; // comments (the encodings) are printed only in verbose mode
   std::unique_ptr<MCRegisterInfo> MRI(TheTarget->createMCRegInfo(TripleName));
   std::unique_ptr<MCAsmInfo> MAI(TheTarget->createMCAsmInfo(*MRI, TripleName, Options));
   std::unique_ptr<MCInstrInfo> MCII(TheTarget->createMCInstrInfo());
@@ -110,7 +113,6 @@ int main(int argc, char **argv) {
     return fail("cannot open " + Output + ": " + EC.message());
 
   std::unique_ptr<MCStreamer> Streamer;
-  std::unique_ptr<MCInstPrinter> Printer;
   if (Object) {
     std::unique_ptr<MCAsmBackend> Backend(TheTarget->createMCAsmBackend(*STI, *MRI, Options));
     std::unique_ptr<MCCodeEmitter> Emitter(TheTarget->createMCCodeEmitter(*MCII, Ctx));
@@ -121,7 +123,8 @@ int main(int argc, char **argv) {
                                                      std::move(Writer), std::move(Emitter),
                                                      *STI));
   } else {
-    Printer.reset(TheTarget->createMCInstPrinter(TheTriple, 0, *MAI, *MCII, *MRI));
+    // The asm streamer takes ownership of the printer.
+    MCInstPrinter *Printer = TheTarget->createMCInstPrinter(TheTriple, 0, *MAI, *MCII, *MRI);
     if (!Printer)
       return fail("the TRaX target has no instruction printer");
     std::unique_ptr<MCCodeEmitter> Emitter;
@@ -131,7 +134,7 @@ int main(int argc, char **argv) {
       Backend.reset(TheTarget->createMCAsmBackend(*STI, *MRI, Options));
     }
     Streamer.reset(TheTarget->createAsmStreamer(
-        Ctx, std::make_unique<formatted_raw_ostream>(Out->os()), Printer.get(),
+        Ctx, std::make_unique<formatted_raw_ostream>(Out->os()), Printer,
         std::move(Emitter), std::move(Backend)));
   }
 

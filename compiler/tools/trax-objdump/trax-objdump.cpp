@@ -360,6 +360,7 @@ private:
 
 int main(int argc, char **argv) {
   CLI::App App{"trax-objdump: shows TRaX objects and executables (docs/tools.md)"};
+  App.set_help_flag("--help", "prints this help message and exits"); // -h is the sections
   Options Opts;
   std::vector<std::string> Inputs;
   App.add_option("inputs", Inputs, "objects and executables")->required();
@@ -369,7 +370,6 @@ int main(int argc, char **argv) {
   App.add_flag("-t,--syms", Opts.Symbols, "lists the symbol table");
   App.add_flag("-p,--private-headers", Opts.Headers, "shows the ELF and program headers");
   App.add_flag("--no-show-raw-insn", Opts.NoRawWords, "leaves out the instruction words");
-  App.set_help_flag("--help", "prints this help message and exits");
   try {
     App.parse(argc, argv);
   } catch (const CLI::ParseError &E) {
