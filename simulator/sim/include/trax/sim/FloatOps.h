@@ -13,7 +13,11 @@ inline constexpr uint32_t CanonicalNaN = 0x7fc00000u;
 inline float asFloat(uint32_t bits) { return std::bit_cast<float>(bits); }
 // Every arithmetic NaN result becomes the canonical quiet NaN (x86 would give 0xffc00000
 // or propagate a payload).
-inline uint32_t canonical(float f) { return f != f ? CanonicalNaN : std::bit_cast<uint32_t>(f); }
+inline uint32_t canonical(float f) {
+  if (__builtin_expect(f != f, 0)) // rare: a predicted branch is cheaper than a cmov chain
+    return CanonicalNaN;
+  return std::bit_cast<uint32_t>(f);
+}
 
 inline uint32_t fminNum(uint32_t a, uint32_t b) {
   float x = asFloat(a), y = asFloat(b);
