@@ -27,20 +27,35 @@ if(TARGET trax-cc)
   install(FILES ${trax_rt_bc} DESTINATION lib/trax)
 endif()
 
-# --host: the same API on host threads, sharing the simulator's memory image and formatter.
+# --host: the same API on host threads, built from the simulator's own memory-image, scene,
+# formatter, float and image-writing code so that the host writes the same bytes.
 find_package(CLI11 REQUIRED CONFIG)
 # Debian 12's OpenImageIO CMake package names a missing OpenCV include directory: link the
 # libraries directly.
 find_library(TRAX_OIIO_LIBRARY OpenImageIO REQUIRED)
 find_library(TRAX_OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
-add_library(trax_host SHARED
-  host/HostMachine.cpp host/HostMain.cpp host/FrameBufferImage.cpp lib/math.cpp)
-target_include_directories(trax_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(trax_host SHARED host/HostMachine.cpp host/HostMain.cpp lib/math.cpp
+  ${CMAKE_SOURCE_DIR}/simulator/tools/trax-sim/ImageOutput.cpp)
+target_include_directories(trax_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_SOURCE_DIR}/simulator/tools/trax-sim)
 target_compile_definitions(trax_host PRIVATE TRAX_HOST=1)
 # The host must round like TRaX: every operation once, no contraction into FMA.
 target_compile_options(trax_host PRIVATE -ffp-contract=off -fno-math-errno)
-target_link_libraries(trax_host PRIVATE trax_format trax_memory CLI11::CLI11
+# A shared library so that `trax-cc --host` links one library; the simulator's static
+# libraries it contains must then be position independent.
+set_target_properties(trax_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(trax_host PRIVATE trax_sim trax_format trax_memory CLI11::CLI11
   ${TRAX_OIIO_LIBRARY} ${TRAX_OIIO_UTIL_LIBRARY} Threads::Threads)
+# Scene parts come from the scene library once it offers addSceneParts (trax-sim's sequence).
+set(trax_scene_header ${CMAKE_SOURCE_DIR}/simulator/scene/include/trax/scene/SceneMemory.h)
+set(trax_scene_api)
+if(EXISTS ${trax_scene_header})
+  file(STRINGS ${trax_scene_header} trax_scene_api REGEX "addSceneParts")
+endif()
+if(TARGET trax_scene AND trax_scene_api)
+  target_compile_definitions(trax_host PRIVATE TRAX_HOST_WITH_SCENE=1)
+  target_link_libraries(trax_host PRIVATE trax_scene)
+endif()
 
 install(DIRECTORY include/ DESTINATION include/trax-runtime)
 install(TARGETS trax_host LIBRARY DESTINATION lib)

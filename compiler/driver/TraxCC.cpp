@@ -118,6 +118,12 @@ public:
     int status = 0;
     for (const std::string &input : options_.inputs) {
       std::unique_ptr<llvm::Module> module;
+      if (input != "-" && !llvm::sys::fs::exists(input)) {
+        llvm::errs() << "trax-cc: error: no such file or directory: '" << input
+                     << "'\n";
+        status = 1;
+        continue;
+      }
       if (isSource(input)) {
         SourceFacts facts;
         bool syntaxOnly = options_.stage == Stage::SyntaxOnly;
@@ -242,7 +248,8 @@ private:
     std::string output = outputName("a.out");
     if (options_.emitLLVM)
       return writeIR(*program, output,
-                     llvm::sys::path::extension(output) == ".ll")
+                     output == "-" ||
+                         llvm::sys::path::extension(output) == ".ll")
                  ? 0
                  : 1;
 

@@ -19,7 +19,11 @@ struct RuleDiagnostics {
       mutableGlobal, byValue;
 
   explicit RuleDiagnostics(DiagnosticsEngine &d) {
-    auto error = DiagnosticsEngine::Error, warning = DiagnosticsEngine::Warning;
+    // Custom diagnostics belong to no warning group: apply -Werror and -w here.
+    auto error = DiagnosticsEngine::Error;
+    auto warning = d.getIgnoreAllWarnings()  ? DiagnosticsEngine::Ignored
+                   : d.getWarningsAsErrors() ? DiagnosticsEngine::Error
+                                             : DiagnosticsEngine::Warning;
     doubleLiteral =
         d.getCustomDiagID(error, "double-precision literal: TRaX has only "
                                  "single-precision floats; add the 'f' "
@@ -207,14 +211,17 @@ private:
   bool checkConversion(CastExpr *cast, bool isExplicit) {
     if (!inUserCode(cast->getExprLoc()))
       return true;
-    QualType to = cast->getType();
-    QualType from = cast->getSubExpr()->getType();
-    bool toDouble = to->isRealFloatingType() && doubleIn(to) != FloatKind::None;
-    bool fromDouble = doubleIn(from) != FloatKind::None;
-    if (!toDouble || fromDouble || !from->isArithmeticType())
+    // `(double)i` is a no-op explicit cast around an implicit conversion:
+    // report it once, as the explicit conversion it is.
+    if (!isExplicit &&
+        llvm::cast<ImplicitCastExpr>(cast)->isPartOfExplicitCast())
       return true;
-    if (!isExplicit && (cast->getCastKind() == CK_LValueToRValue ||
-                        cast->getCastKind() == CK_NoOp))
+    QualType to = cast->getType();
+    QualType from = isExplicit ? cast->getSubExpr()->IgnoreImpCasts()->getType()
+                               : cast->getSubExpr()->getType();
+    bool toDouble = to->isRealFloatingType() && doubleIn(to) != FloatKind::None;
+    if (!toDouble || doubleIn(from) != FloatKind::None ||
+        !from->isArithmeticType())
       return true;
     diags_.Report(cast->getExprLoc(), ids_.doubleConversion)
         << (isExplicit ? 1 : 0) << from << to
@@ -246,7 +253,9 @@ private:
         function->getDeclContext()->getRedeclContext()->isTranslationUnit()) {
       if (function->getName() == "trax_main")
         facts_.definesTraxMain = true;
-      if (function->isMain())
+      // Freestanding C++ has no special main (isMain() is false): match the
+      // name.
+      if (function->getName() == "main")
         mainFunction_ = function;
     }
     if (!options_.warnByValue || function->isDeleted() ||

@@ -4,6 +4,8 @@
 #include "HostMachine.h"
 
 #include "trax/Format.h"
+#include "trax/sim/FloatOps.h"
+#include "trax/sim/Thread.h"
 
 #include <atomic>
 #include <condition_variable>
@@ -100,17 +102,16 @@ std::atomic<int> &globalRegister(int reg) {
 
 int threadId() { return current().id; }
 int coreId() { return current().id / machine->options.tps; }
-int l2Id() { return coreId() / machine->options.tmsPerL2; }
+int l2Id() {
+  int tmsPerL2 = (machine->options.tms + machine->options.numL2s - 1) /
+                 machine->options.numL2s;
+  return coreId() / tmsPerL2;
+}
 
-// The same generator as trax-sim's `rand` (docs/isa.md "Thread information").
+// The same generator and seeding as trax-sim's `rand` (docs/isa.md "Thread
+// information").
 float rand() {
-  ThreadState &t = current();
-  uint32_t x = t.random;
-  x ^= x << 13;
-  x ^= x >> 17;
-  x ^= x << 5;
-  t.random = x;
-  return static_cast<float>(x >> 8) * (1.0f / 16777216.0f);
+  return __builtin_bit_cast(float, sim::randomFloatBits(current().random));
 }
 
 unsigned clock() { return ++current().instructions; }
@@ -188,28 +189,10 @@ void print(const char *format, const uint32_t *words, int count,
   }
 }
 
+// Correctly rounded, bit for bit what TRaX's frsqrt gives.
 float rsqrt(float x) {
-  // Correctly rounded like TRaX's frsqrt: the double result is within 2^-53
-  // relative of the true value, so rounding it to float is wrong only next to a
-  // float midpoint; fix those.
-  double r = 1.0 / __builtin_sqrt(static_cast<double>(x));
-  float f = static_cast<float>(r);
-  if (!(x > 0.0f) || __builtin_isinf(x))
-    return f;
-  // Compare the candidates' neighbours exactly: minimise |1 - c^2 x| with long
-  // double.
-  float best = f;
-  long double bestError =
-      __builtin_fabsl(1.0L - static_cast<long double>(f) * f * x);
-  for (float c : {__builtin_nextafterf(f, 0.0f),
-                  __builtin_nextafterf(f, __builtin_inff())}) {
-    long double e = __builtin_fabsl(1.0L - static_cast<long double>(c) * c * x);
-    if (e < bestError) {
-      best = c;
-      bestError = e;
-    }
-  }
-  return best;
+  return __builtin_bit_cast(
+      float, sim::frsqrtCorrect(__builtin_bit_cast(uint32_t, x)));
 }
 
 void runThreads(const MachineOptions &options, void (*entry)()) {
@@ -222,10 +205,7 @@ void runThreads(const MachineOptions &options, void (*entry)()) {
   for (int i = 0; i < count; ++i) {
     auto t = std::make_unique<ThreadState>();
     t->id = i;
-    // xorshift must not start at 0; the seed and id are mixed as trax-sim mixes
-    // them.
-    t->random = (options.seed * 0x9e3779b9u) ^
-                (static_cast<uint32_t>(i) * 0x85ebca6bu) ^ 0x6d2b79f5u;
+    t->random = sim::seedRandom(options.seed, static_cast<uint32_t>(i));
     m.threads.push_back(std::move(t));
   }
   machine = &m;

@@ -8,11 +8,11 @@
 namespace trax::host {
 
 struct MachineOptions {
-  int tms = 32;       // TMs (trax-sim --tms)
-  int tps = 32;       // thread processors per TM (trax-sim --tps)
-  int tmsPerL2 = 4;   // for GetL2ID
+  int tms = 32;   // TMs (trax-sim --tms)
+  int tps = 32;   // thread processors per TM (trax-sim --tps)
+  int numL2s = 1; // L2 caches; TMs split evenly among them (trax-sim --num-l2s)
   int numGlobals = 8; // global registers / semaphores
-  uint32_t seed = 0;  // trax_rand seed (trax-sim --seed)
+  uint64_t seed = 0;  // trax_rand seed (trax-sim --seed)
 };
 
 // Runs `entry` once on every simulated thread (tms * tps host threads, all

@@ -1,15 +1,25 @@
-// main() of a `trax-cc --host` program: takes trax-sim's image and chip
-// options, builds the same global-memory image, runs trax_main on one host
-// thread per TRaX thread, writes the frame buffer like trax-sim does.
-#include "FrameBufferImage.h"
+// main() of a `trax-cc --host` program: takes trax-sim's image, chip and scene
+// options, builds the same global-memory image with the simulator's own code
+// (sim::addFrameBuffer, the scene library, sim::finishImage), runs trax_main on
+// one host thread per TRaX thread and writes the frame buffer with trax-sim's
+// image writer.
 #include "HostMachine.h"
+#include "ImageOutput.h"
 #include "trax/MemoryImage.h"
+#include "trax/sim/Machine.h"
+#ifdef TRAX_HOST_WITH_SCENE
+#include "trax/scene/SceneMemory.h"
+#endif
 
 #include <CLI/CLI.hpp>
 
+#include <sys/mman.h>
+
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <string>
+#include <vector>
 
 extern "C" void trax_main();
 
@@ -21,27 +31,92 @@ extern uint32_t memoryWords;
 namespace {
 
 struct HostOptions {
-  int width = 128;
-  int height = 128;
+  uint32_t width = 128;
+  uint32_t height = 128;
   std::string output;
+  uint64_t globalWords = 536870912; // trax-sim --mem-size
   trax::host::MachineOptions machine;
+  // Scene options, spelled as trax-sim spells them.
+  std::string model, viewFile, lightFile;
+  int rayDepth = 1, numSamples = 1;
+  float epsilon = 1e-4f, farValue = 1000.f;
+  std::vector<float> background = {1.f, 1.f, 1.f};
+  bool noScene = false;
 };
 
-// The header and frame buffer, laid out as trax-sim lays them out
-// (docs/isa.md).
+void addOptions(CLI::App &app, HostOptions &o) {
+  app.add_option("-o,--output", o.output,
+                 "write the frame buffer to this image (PNG, EXR, PPM...)");
+  app.add_option("--width", o.width, "image width in pixels")
+      ->check(CLI::Range(1u, 16384u));
+  app.add_option("--height", o.height, "image height in pixels")
+      ->check(CLI::Range(1u, 16384u));
+  app.add_option("--tms,--num-TMs,--num-cores", o.machine.tms,
+                 "TMs (as trax-sim)")
+      ->check(CLI::Range(1, 4096));
+  app.add_option("--tps,--num-thread-procs", o.machine.tps,
+                 "thread processors per TM")
+      ->check(CLI::Range(1, 1024));
+  app.add_option("--num-l2s", o.machine.numL2s, "L2 caches (for l2id)")
+      ->check(CLI::Range(1, 4096));
+  app.add_option("--num-globals", o.machine.numGlobals,
+                 "global registers (and semaphores)")
+      ->check(CLI::Range(1, 4096));
+  app.add_option("--mem-size", o.globalWords, "global memory capacity in words")
+      ->check(CLI::Range(uint64_t(64), uint64_t(0x40000000)));
+  app.add_option("--seed", o.machine.seed,
+                 "seed of every thread's rand generator");
+  const char *group = "Scene";
+  app.add_option("--model", o.model, "scene model (.obj)")->group(group);
+  app.add_option("--view-file", o.viewFile, "camera (.view)")->group(group);
+  app.add_option("--light-file", o.lightFile, "point light position: x y z")
+      ->group(group);
+  app.add_option("--ray-depth", o.rayDepth, "RAY_DEPTH header slot")
+      ->group(group);
+  app.add_option("--num-samples", o.numSamples, "NUM_SAMPLES header slot")
+      ->group(group);
+  app.add_option("--epsilon", o.epsilon, "EPSILON header slot")->group(group);
+  app.add_option("--far-value", o.farValue, "camera far distance")
+      ->group(group);
+  app.add_option("--background", o.background, "background colour r g b")
+      ->expected(3)
+      ->group(group);
+  app.add_flag("--no-scene", o.noScene,
+               "ignore --model, --view-file and --light-file")
+      ->group(group);
+}
+
 trax::MemoryImage buildImage(const HostOptions &o) {
   trax::MemoryImage image;
-  image.setSlot(TRAX_XRES, o.width);
-  image.setSlotFloat(TRAX_INV_XRES, 1.0f / o.width);
-  image.setSlotFloat(TRAX_F_XRES, static_cast<float>(o.width));
-  image.setSlot(TRAX_YRES, o.height);
-  image.setSlotFloat(TRAX_INV_YRES, 1.0f / o.height);
-  image.setSlotFloat(TRAX_F_YRES, static_cast<float>(o.height));
-  image.setSlot(TRAX_NUM_TMS, o.machine.tms);
-  uint32_t fb = image.allocate("frame buffer", 3u * o.width * o.height);
-  image.setSlot(TRAX_START_FB, fb);
-  image.setSlot(TRAX_END_MEMORY, image.size());
-  image.setSlot(TRAX_MEM_SIZE, image.size());
+  trax::sim::addFrameBuffer(image, o.width, o.height, o.machine.tms);
+#ifdef TRAX_HOST_WITH_SCENE
+  trax::scene::SceneOptions s;
+  if (!o.noScene) {
+    if (!o.model.empty())
+      s.model = o.model;
+    if (!o.viewFile.empty())
+      s.viewFile = o.viewFile;
+    if (!o.lightFile.empty())
+      s.lightFile = o.lightFile;
+  }
+  s.width = static_cast<int>(o.width);
+  s.height = static_cast<int>(o.height);
+  s.rayDepth = o.rayDepth;
+  s.numSamples = o.numSamples;
+  s.epsilon = o.epsilon;
+  s.farValue = o.farValue;
+  s.background = {o.background[0], o.background[1], o.background[2]};
+  s.numTMs = o.machine.tms;
+  s.numThreads = o.machine.tms * o.machine.tps;
+  s.memoryWords = o.globalWords;
+  trax::scene::addSceneParts(
+      s, image); // no slot mask on the host: every part the files allow
+#else
+  if (!o.model.empty() || !o.viewFile.empty() || !o.lightFile.empty())
+    throw std::runtime_error(
+        "this host runtime was built without the scene library");
+#endif
+  trax::sim::finishImage(image, o.globalWords);
   return image;
 }
 
@@ -49,24 +124,10 @@ trax::MemoryImage buildImage(const HostOptions &o) {
 
 int main(int argc, char **argv) {
   HostOptions o;
-  CLI::App app{"A TRaX program built with trax-cc --host: runs natively, "
-               "writes the same image "
-               "as trax-sim"};
-  app.add_option("--width", o.width, "image width in pixels")
-      ->check(CLI::Range(1, 16384));
-  app.add_option("--height", o.height, "image height in pixels")
-      ->check(CLI::Range(1, 16384));
-  app.add_option("-o,--output", o.output,
-                 "write the frame buffer to this image (PNG, EXR, PPM...)");
-  app.add_option("--tms", o.machine.tms, "TMs (as trax-sim)")
-      ->check(CLI::Range(1, 1024));
-  app.add_option("--tps", o.machine.tps, "thread processors per TM")
-      ->check(CLI::Range(1, 1024));
-  app.add_option("--tms-per-l2", o.machine.tmsPerL2, "TMs per L2")
-      ->check(CLI::Range(1, 1024));
-  app.add_option("--num-globals", o.machine.numGlobals, "global registers")
-      ->check(CLI::Range(1, 1024));
-  app.add_option("--seed", o.machine.seed, "trax_rand seed");
+  CLI::App app{"A TRaX program built with trax-cc --host: runs natively on one "
+               "host thread per "
+               "TRaX thread and writes the same image as trax-sim"};
+  addOptions(app, o);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError &e) {
@@ -75,12 +136,27 @@ int main(int argc, char **argv) {
   }
   try {
     trax::MemoryImage image = buildImage(o);
-    trax::host::memory = image.words().data();
-    trax::host::memoryWords = image.size();
+    if (image.size() > o.globalWords)
+      throw std::runtime_error("the scene needs " +
+                               std::to_string(image.size()) +
+                               " words of global memory; --mem-size is " +
+                               std::to_string(o.globalWords));
+    // Global memory as on the chip: --mem-size words, touched pages only.
+    size_t bytes = o.globalWords * 4;
+    void *memory = mmap(nullptr, bytes, PROT_READ | PROT_WRITE,
+                        MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    if (memory == MAP_FAILED)
+      throw std::runtime_error("cannot reserve " + std::to_string(bytes) +
+                               " bytes of global memory");
+    std::memcpy(memory, image.words().data(), image.size() * 4);
+    trax::host::memory = static_cast<uint32_t *>(memory);
+    trax::host::memoryWords = static_cast<uint32_t>(o.globalWords);
     trax::host::runThreads(o.machine, trax_main);
     if (!o.output.empty()) {
-      trax::host::writeFrameBuffer(image, o.output);
-      std::printf("image: %s (%dx%d)\n", o.output.c_str(), o.width, o.height);
+      uint32_t fb = image.slot(TRAX_START_FB);
+      std::vector<float> rgb(size_t(o.width) * o.height * 3);
+      std::memcpy(rgb.data(), trax::host::memory + fb, rgb.size() * 4);
+      trax::simtool::writeImage(o.output, o.width, o.height, rgb);
     }
   } catch (const std::exception &e) {
     std::fprintf(stderr, "trax-host: error: %s\n", e.what());

@@ -64,18 +64,21 @@ TRAX_ALWAYS_INLINE float cosKernel(float x) {
   return (1.0f - 0.5f * z) + z * z * p;
 }
 
-// x = n * pi/2 + r with |r| <= pi/4; pi/2 in three parts so that n * part is
-// exact for |n| < 2^12 (the first two parts have 12 significant bits).
+// x = n * pi/2 + r with |r| <= pi/4 (Cody-Waite): pi/2 in four parts, the first
+// three of 12 significant bits so that n * part is exact for |n| < 2^12 (|x| <
+// 6433).
 TRAX_ALWAYS_INLINE float reduceHalfPi(float x, int &quadrant) {
   constexpr float twoOverPi = 0.636619772f;
-  constexpr float halfPi1 = 1.5703125f;        // 12 bits
-  constexpr float halfPi2 = 4.83751297e-4f;    // next 12 bits
-  constexpr float halfPi3 = 7.54978995489e-8f; // the rest
+  constexpr float halfPi1 = 0x1.92p+0f;
+  constexpr float halfPi2 = 0x1.fb4p-12f;
+  constexpr float halfPi3 = 0x1.444p-24f;
+  constexpr float halfPi4 = 0x1.68c234p-39f;
   float n = roundToInt(x * twoOverPi);
   quadrant = static_cast<int>(n);
   float r = x - n * halfPi1;
   r -= n * halfPi2;
   r -= n * halfPi3;
+  r -= n * halfPi4;
   return r;
 }
 

@@ -53,7 +53,9 @@ constexpr float pi = 3.14159265358979323846f;
 
 } // namespace trax
 
-// simtrax code calls these unqualified.
+// simtrax code calls these unqualified. (A host file that includes <cmath> too
+// defines TRAX_NO_GLOBAL_MATH and uses the trax:: names.)
+#ifndef TRAX_NO_GLOBAL_MATH
 using trax::abs;
 using trax::acos;
 using trax::asin;
@@ -98,3 +100,5 @@ TRAX_ALWAYS_INLINE float powf(float x, float y) { return trax::pow(x, y); }
 // simtrax's min/max (floats).
 TRAX_ALWAYS_INLINE float min(float a, float b) { return trax::fmin(a, b); }
 TRAX_ALWAYS_INLINE float max(float a, float b) { return trax::fmax(a, b); }
+
+#endif // TRAX_NO_GLOBAL_MATH

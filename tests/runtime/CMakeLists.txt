@@ -1,0 +1,9 @@
+# Runtime tests: the math library against host double (same source as the TRaX bitcode).
+add_executable(trax_runtime_tests MathAccuracyTest.cpp ${CMAKE_SOURCE_DIR}/runtime/lib/math.cpp)
+target_include_directories(trax_runtime_tests PRIVATE ${CMAKE_SOURCE_DIR}/runtime/include)
+# Link-free use of the host declarations: math.cpp needs none of the host runtime.
+target_compile_definitions(trax_runtime_tests PRIVATE TRAX_HOST=1 TRAX_NO_GLOBAL_MATH=1)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/runtime/lib/math.cpp PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
+target_link_libraries(trax_runtime_tests PRIVATE GTest::gtest_main)
+gtest_discover_tests(trax_runtime_tests)
