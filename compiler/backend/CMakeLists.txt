@@ -53,6 +53,7 @@ add_library(TRaX SHARED
   MCTargetDesc/TRaXMCCodeEmitter.cpp
   MCTargetDesc/TRaXMCExpr.cpp
   MCTargetDesc/TRaXMCTargetDesc.cpp
+  TRaXAliasAnalysis.cpp
   TRaXAsmPrinter.cpp
   TRaXFrameLowering.cpp
   TRaXInstrInfo.cpp

@@ -101,7 +101,13 @@ StackOffset TRaXFrameLowering::getFrameIndexReference(const MachineFunction &MF,
   // Object offsets are relative to the incoming sp (= fp).
   int64_t Offset = MFI.getObjectOffset(FI) - getOffsetOfLocalArea() +
                    MFI.getOffsetAdjustment();
-  if (hasFP(MF) && MFI.hasVarSizedObjects()) {
+  // Callee-saved slots are written before fp is set and read after sp is
+  // restored, so they are always addressed from sp.
+  bool IsCalleeSavedSlot =
+      llvm::any_of(MFI.getCalleeSavedInfo(), [FI](const CalleeSavedInfo &I) {
+        return I.getFrameIdx() == FI;
+      });
+  if (hasFP(MF) && MFI.hasVarSizedObjects() && !IsCalleeSavedSlot) {
     FrameReg = TRaX::R3;
     return StackOffset::getFixed(Offset);
   }

@@ -62,6 +62,10 @@ public:
   bool isLegalAddressingMode(const DataLayout &DL, const AddrMode &AM, Type *Ty,
                              unsigned AS,
                              Instruction *I = nullptr) const override;
+  // Static code, no PIC: %hi/%lo(sym + offset) is always fine.
+  bool isOffsetFoldingLegal(const GlobalAddressSDNode *GA) const override {
+    return true;
+  }
   bool shouldConvertConstantLoadToIntImm(const APInt &Imm,
                                          Type *Ty) const override {
     return true;

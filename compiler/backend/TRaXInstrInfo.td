@@ -257,6 +257,17 @@ def : BrccSwapPat<setle, BGE>;
 def : BrccSwapPat<setugt, BLTU>;
 def : BrccSwapPat<setule, BGEU>;
 def : Pat<(brcond (i32 GPR:$c), bb:$target), (BNE GPR:$c, (i32 R0), bb:$target)>;
+// Comparisons with the constants the DAG likes (x > -1, x < 1) use the zero register.
+def : Pat<(brcond (i32 (setgt (i32 GPR:$a), -1)), bb:$target),
+          (BGE GPR:$a, (i32 R0), bb:$target)>;
+def : Pat<(brcond (i32 (setlt (i32 GPR:$a), 1)), bb:$target),
+          (BGE (i32 R0), GPR:$a, bb:$target)>;
+// Branch on a negated boolean (an FP compare whose inverse TRaX lacks).
+def xor_bool : PatFrag<(ops node:$a, node:$b), (xor node:$a, node:$b), [{
+  return CurDAG->MaskedValueIsZero(N->getOperand(0), APInt::getHighBitsSet(32, 31));
+}]>;
+def : Pat<(brcond (i32 (xor_bool GPR:$c, 1)), bb:$target),
+          (BEQ GPR:$c, (i32 R0), bb:$target)>;
 
 //===----------------------------------------------------------------------===//
 // Local store

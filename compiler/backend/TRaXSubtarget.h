@@ -50,6 +50,8 @@ public:
 
   // In-order cores: schedule for latency before and after register allocation.
   bool enableMachineScheduler() const override { return true; }
+  // Lets the schedulers use TRaXAliasAnalysis (disjoint address spaces).
+  bool useAA() const override { return true; }
   bool enablePostRAScheduler() const override { return true; }
   bool enablePostRAMachineScheduler() const override { return true; }
 };

@@ -2,6 +2,7 @@
 
 #include "TRaXTargetMachine.h"
 #include "TRaX.h"
+#include "TRaXAliasAnalysis.h"
 #include "TRaXMachineFunctionInfo.h"
 #include "TargetInfo/TRaXTargetInfo.h"
 #include "llvm/CodeGen/Passes.h"
@@ -9,6 +10,7 @@
 #include "llvm/CodeGen/TargetPassConfig.h"
 #include "llvm/IR/Function.h"
 #include "llvm/MC/TargetRegistry.h"
+#include "llvm/Passes/PassBuilder.h"
 
 using namespace llvm;
 
@@ -53,6 +55,22 @@ MachineFunctionInfo *TRaXTargetMachine::createMachineFunctionInfo(
                                                                   STI);
 }
 
+void TRaXTargetMachine::registerPassBuilderCallbacks(PassBuilder &PB) {
+  PB.registerAnalysisRegistrationCallback([](FunctionAnalysisManager &FAM) {
+    FAM.registerPass([] { return TRaXAA(); });
+  });
+  PB.registerParseAACallback([](StringRef Name, AAManager &AAM) {
+    if (Name != "trax-aa")
+      return false;
+    AAM.registerFunctionAnalysis<TRaXAA>();
+    return true;
+  });
+}
+
+void TRaXTargetMachine::registerDefaultAliasAnalyses(AAManager &AAM) {
+  AAM.registerFunctionAnalysis<TRaXAA>();
+}
+
 namespace {
 class TRaXPassConfig : public TargetPassConfig {
 public:
@@ -61,6 +79,11 @@ public:
 
   TRaXTargetMachine &getTRaXTargetMachine() const {
     return getTM<TRaXTargetMachine>();
+  }
+
+  void addIRPasses() override {
+    addPass(createTRaXExternalAAWrapperPass());
+    TargetPassConfig::addIRPasses();
   }
 
   bool addInstSelector() override {
