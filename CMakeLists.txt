@@ -47,7 +47,7 @@ target_include_directories(trax_isa_headers INTERFACE ${TRAX_GENERATED_DIR})
 add_dependencies(trax_isa_headers trax_isa_gen)
 
 # Components; each directory owns its targets and its tests.
-foreach(dir simulator compiler runtime samples tests bench)
+foreach(dir simulator compiler runtime cmake samples tests bench)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
