@@ -7,6 +7,7 @@
 
 #include <benchmark/benchmark.h>
 #include <glm/geometric.hpp>
+#include <tbb/task_arena.h>
 
 #include <map>
 #include <random>
@@ -49,6 +50,22 @@ void BM_BuildBvh(benchmark::State &state) {
 }
 BENCHMARK(BM_BuildBvh)
     ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The same on one thread: the per-core speed, independent of how busy the
+// machine is.
+void BM_BuildBvhOneThread(benchmark::State &state) {
+  const auto &tris = sphere(state.range(0));
+  std::vector<Aabb> boxes = boundsOf(tris);
+  tbb::task_arena one(1);
+  for (auto _ : state)
+    one.execute(
+        [&] { benchmark::DoNotOptimize(buildBvh(boxes).nodes.size()); });
+  state.SetItemsProcessed(state.iterations() * int64_t(tris.size()));
+}
+BENCHMARK(BM_BuildBvhOneThread)
     ->Arg(1000000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -119,7 +119,20 @@ TEST(SlotMask, SceneLargerThanMemoryIsAnError) {
   SceneOptions options;
   options.memoryWords = 1000;
   MemoryImage image;
-  EXPECT_THROW(buildSceneMemory(options, image), SceneError);
+  try {
+    buildSceneMemory(options, image);
+    FAIL() << "expected an error";
+  } catch (const SceneError &e) {
+    EXPECT_NE(std::string(e.what()).find("more than 1000 words"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("'frame buffer'"), std::string::npos)
+        << e.what();
+  }
+  // Room for the frame buffer but not for the tables after it.
+  options.memoryWords = TRAX_HEADER_WORDS + 128 * 128 * 4 + 600;
+  MemoryImage image2;
+  EXPECT_THROW(buildSceneMemory(options, image2), SceneError);
 }
 
 TEST(SlotMask, BackgroundOptionIsStored) {

@@ -25,11 +25,13 @@ class LineReader {
 public:
   explicit LineReader(const fs::path &file) : file_(file) {
     std::ifstream in(file, std::ios::binary);
-    if (fs::is_directory(file) || !in)
+    std::error_code error;
+    auto size = fs::file_size(file, error);
+    if (fs::is_directory(file) || !in || error)
       throw SceneError(file, 0, "cannot open file");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    text_ = buffer.str();
+    text_.resize(size);
+    if (!in.read(text_.data(), static_cast<std::streamsize>(size)))
+      throw SceneError(file, 0, "cannot read file");
   }
   bool next(Tokens &tokens) {
     tokens.clear();

@@ -55,8 +55,7 @@ public:
   SceneStats write() {
     checkFilesGiven();
     writeHeaderValues();
-    uint32_t frame =
-        image_.allocate("frame buffer", static_cast<uint32_t>(pixels() * 3));
+    uint32_t frame = allocate("frame buffer", pixels() * 3);
     image_.setSlot(TRAX_START_FB, frame);
     return writeParts();
   }
@@ -83,6 +82,19 @@ private:
     writeTables();
     finish();
     return stats_;
+  }
+
+  // Every part goes through here, so that a scene too large for global memory
+  // (or for 32-bit addresses) is reported before anything huge is allocated.
+  uint32_t allocate(const std::string &name, uint64_t words) {
+    uint64_t end = uint64_t(image_.size()) + words;
+    if (end > options_.memoryWords || end > 0xffffffffull)
+      throw SceneError("the scene needs more than " +
+                       std::to_string(options_.memoryWords) +
+                       " words of global memory (at '" + name + "', " +
+                       std::to_string(words) + " words from address " +
+                       std::to_string(image_.size()) + ")");
+    return image_.allocate(name, static_cast<uint32_t>(words));
   }
 
   uint64_t pixels() const { return uint64_t(options_.width) * options_.height; }
@@ -138,8 +150,7 @@ private:
       image_.skip("z-buffer (START_ZBUFFER not read)");
       return;
     }
-    uint32_t start =
-        image_.allocate("z-buffer", static_cast<uint32_t>(pixels()));
+    uint32_t start = allocate("z-buffer", pixels());
     for (uint32_t i = 0; i < pixels(); ++i)
       image_.setFloat(start + i, 1000000.f);
     image_.setSlot(TRAX_START_ZBUFFER, start);
@@ -155,7 +166,7 @@ private:
 
   void pad(uint32_t words) {
     if (words > 0)
-      image_.allocate("(padding)", words);
+      allocate("(padding)", words);
   }
 
   void writeModel() {
@@ -197,13 +208,11 @@ private:
 
     uint32_t nodes = 0;
     if (needs_.nodes)
-      nodes = image_.allocate(
-          "BVH nodes", static_cast<uint32_t>(bvh.nodes.size() * kNodeWords));
+      nodes = allocate("BVH nodes", bvh.nodes.size() * kNodeWords);
     else
       image_.skip("BVH nodes (START_SCENE not read)");
-    uint32_t triangles = image_.allocate(
-        "triangles",
-        static_cast<uint32_t>(model.triangles.size() * kTriangleWords));
+    uint32_t triangles =
+        allocate("triangles", model.triangles.size() * kTriangleWords);
     if (needs_.nodes)
       writeNodes(bvh, nodes, triangles);
     writeTriangles(model, bvh, triangles);
@@ -230,8 +239,7 @@ private:
                    // material
     grey.ka = grey.kd = grey.ks = glm::vec3(static_cast<float>(0.78));
     materials.push_back(grey);
-    uint32_t start = image_.allocate(
-        "materials", static_cast<uint32_t>(materials.size() * kMaterialWords));
+    uint32_t start = allocate("materials", materials.size() * kMaterialWords);
     image_.setSlot(TRAX_START_MATLS, start);
     image_.setSlot(TRAX_NUM_MATLS, static_cast<uint32_t>(materials.size()));
 
@@ -267,8 +275,7 @@ private:
   uint32_t writeTexture(const Texture &texture) {
     uint64_t texels = uint64_t(texture.width) * texture.height;
     uint32_t start =
-        image_.allocate("texture " + texture.name,
-                        static_cast<uint32_t>(3 + texels * texture.channels));
+        allocate("texture " + texture.name, 3 + texels * texture.channels);
     image_.set(start, static_cast<uint32_t>(texture.height));
     image_.set(start + 1, static_cast<uint32_t>(texture.width));
     image_.set(start + 2, static_cast<uint32_t>(texture.channels));
@@ -320,8 +327,7 @@ private:
       image_.setSlot(slot, 0);
       return;
     }
-    uint32_t start = image_.allocate(
-        name, static_cast<uint32_t>(bvh.order.size() * kCornerAttributeWords));
+    uint32_t start = allocate(name, bvh.order.size() * kCornerAttributeWords);
     image_.setSlot(slot, start);
     uint32_t at = start;
     for (uint32_t id : bvh.order)
@@ -335,7 +341,7 @@ private:
     uint32_t count = static_cast<uint32_t>(bvh.nodes.size());
     bool haveNodes = needs_.nodes && count > 0;
     if (haveNodes && needs_.costs) {
-      uint32_t start = image_.allocate("BVH SAH costs", count);
+      uint32_t start = allocate("BVH SAH costs", count);
       for (uint32_t i = 0; i < count; ++i)
         image_.setFloat(start + i,
                         bvh.nodes[i].isLeaf()
@@ -350,7 +356,7 @@ private:
       for (uint32_t i = count; i-- > 0;) // children always follow their parent
         if (!bvh.nodes[i].isLeaf())
           size[i] = 1 + size[bvh.nodes[i].first] + size[bvh.nodes[i].first + 1];
-      uint32_t start = image_.allocate("BVH subtree sizes", count);
+      uint32_t start = allocate("BVH subtree sizes", count);
       for (uint32_t i = 0; i < count; ++i)
         image_.set(start + i, size[i]);
       image_.setSlot(kSlotStartSubtreeSizes, start);
@@ -359,7 +365,7 @@ private:
     }
     if (haveNodes && needs_.rotatedFlags)
       image_.setSlot(kSlotStartRotatedFlags,
-                     image_.allocate("BVH rotated flags", count));
+                     allocate("BVH rotated flags", count));
     else
       image_.skip("BVH rotated flags (not read)");
   }
@@ -374,7 +380,7 @@ private:
     }
     View view = readViewFile(*options_.viewFile);
     pad(1); // simtrax starts the camera one word after the scene data
-    uint32_t start = image_.allocate("camera", kCameraWords);
+    uint32_t start = allocate("camera", kCameraWords);
     std::array<float, kCameraWords> words =
         cameraWords(view, options_.farValue);
     for (int i = 0; i < kCameraWords; ++i)
@@ -385,7 +391,7 @@ private:
   void writeBackgroundAndLight() {
     if (needs_.background) {
       pad(1); // and the background one word after the camera
-      uint32_t start = image_.allocate("background colour", 3);
+      uint32_t start = allocate("background colour", 3);
       for (int c = 0; c < 3; ++c)
         image_.setFloat(start + c, options_.background[c]);
       image_.setSlot(TRAX_START_BG, start);
@@ -395,7 +401,7 @@ private:
     if (needs_.light) {
       glm::vec3 light = options_.lightFile ? readLightFile(*options_.lightFile)
                                            : options_.defaultLight;
-      uint32_t start = image_.allocate("light position", 3);
+      uint32_t start = allocate("light position", 3);
       for (int c = 0; c < 3; ++c)
         image_.setFloat(start + c, light[c]);
       image_.setSlot(TRAX_START_LIGHT, start);
@@ -406,7 +412,7 @@ private:
 
   void writeTables() {
     if (needs_.permutation) {
-      uint32_t start = image_.allocate("permutation table", 512);
+      uint32_t start = allocate("permutation table", 512);
       const auto &table = perlinPermutation();
       for (int i = 0; i < 256; ++i) {
         image_.set(start + i, static_cast<uint32_t>(table[i]));
@@ -417,7 +423,7 @@ private:
       image_.skip("permutation table (START_PERMUTE not read)");
     }
     if (needs_.hammersley) {
-      uint32_t start = image_.allocate("Hammersley table", 512);
+      uint32_t start = allocate("Hammersley table", 512);
       const auto &table = hammersleyTable();
       for (int i = 0; i < 512; ++i)
         image_.setFloat(start + i, table[i]);
@@ -432,13 +438,9 @@ private:
     image_.setSlot(TRAX_END_MEMORY, end);
     // simtrax seeds a free-memory queue: head and tail pointers just past
     // END_MEMORY.
-    uint32_t queue = image_.allocate("free-memory queue head and tail", 2);
+    uint32_t queue = allocate("free-memory queue head and tail", 2);
     image_.set(queue, end + 2);
     image_.set(queue + 1, end + 2);
-    if (image_.size() > options_.memoryWords)
-      throw SceneError("the scene needs " + std::to_string(image_.size()) +
-                       " words of global memory but there are only " +
-                       std::to_string(options_.memoryWords));
   }
 
   const SceneOptions &options_;
