@@ -70,6 +70,37 @@ BENCHMARK(BM_BuildBvhOneThread)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// Quality against the number of SAH bins (simtrax swept every primitive, the
+// limit of many bins): SAH cost and traversal work per ray on the same rays.
+void BM_BvhBins(benchmark::State &state) {
+  const auto &tris = sphere(200000);
+  BvhBuildOptions options;
+  options.bins = static_cast<int>(state.range(0));
+  Bvh bvh;
+  for (auto _ : state)
+    bvh = buildBvh(boundsOf(tris), options);
+  std::mt19937 rng(1);
+  std::normal_distribution<float> gauss;
+  std::uniform_real_distribution<float> jitter(-0.8f, 0.8f);
+  TraversalStats stats;
+  const int rays = 20000;
+  for (int r = 0; r < rays; ++r) {
+    glm::vec3 o =
+        glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng))) * 3.0f;
+    glm::vec3 d = glm::vec3(jitter(rng), jitter(rng), jitter(rng)) - o;
+    closestHit(bvh, tris, o, d, 0.f, 1e30f, &stats);
+  }
+  state.counters["SAH"] = bvh.sahCost();
+  state.counters["nodes/ray"] = double(stats.nodesVisited) / rays;
+  state.counters["tris/ray"] = double(stats.trianglesTested) / rays;
+}
+BENCHMARK(BM_BvhBins)
+    ->Arg(4)
+    ->Arg(8)
+    ->Arg(16)
+    ->Arg(32)
+    ->Unit(benchmark::kMillisecond);
+
 // Rays from outside the sphere towards random points near it: half hit, half
 // graze or miss.
 void BM_TraverseBvh(benchmark::State &state) {
