@@ -32,6 +32,7 @@ struct TimingInsn {
   uint8_t src[3] = {0, 0, 0};
   uint8_t rd = sim::SinkRegister;
   uint32_t latency = 1;
+  uint32_t fetchBank = 0; // the instruction-cache bank holding this word
 };
 
 // Why a TP did not issue, charged for the cycles until its next attempt.
@@ -39,7 +40,7 @@ enum class Stall : uint8_t { None, Dependence, Memory, BankConflict, Unit, Fetch
 
 struct Tp {
   ThreadState *t = nullptr;
-  uint64_t wake = 0; // first cycle worth an issue attempt (Never: blocked or done)
+  uint32_t fetchBase = 0; // this TP's instruction cache's first bank in Tm::fetchUsed
   uint64_t stallSince = 0;
   Stall stall = Stall::None;
   uint16_t stallDetail = 0; // producing op or unit
@@ -71,6 +72,9 @@ struct SyncRequest {
 struct Tm {
   uint32_t index = 0;
   std::vector<Tp> tps;
+  // First cycle worth an issue attempt per TP (Never: blocked or done), apart from the rest of
+  // the TP's state so the per-cycle scan stays in a few cache lines.
+  std::vector<uint64_t> wake;
   uint64_t nextWake = 0;
   TmStats stats;
   CacheTags l1;
@@ -84,6 +88,7 @@ struct Tm {
   bool hasOutput = false;
   bool faulted = false;
   uint64_t lastDone = 0;
+  uint32_t doneCount = 0; // halted or faulted TPs
   explicit Tm(const CacheConfig &c) : l1(c) {}
 };
 
@@ -100,7 +105,7 @@ struct TimingMachine::Impl {
   void charge(Tp &tp, uint64_t now, TmStats &s);
   void resolveMemory(uint64_t epochEnd);
   void resolveSync(std::optional<sim::FaultReport> &fault);
-  void finishThread(Tm &tm, Tp &tp, uint64_t cycle);
+  void finishThread(Tm &tm, uint32_t p, uint64_t cycle);
   sim::FaultReport report(const ThreadState &t, sim::FaultKind kind, uint32_t address,
                           const std::string &detail) const;
 
@@ -128,6 +133,8 @@ struct TimingMachine::Impl {
   uint64_t barrierLastArrival_ = 0;
   uint32_t doneThreads_ = 0;
   uint32_t log2LineWords_ = 4;
+  std::vector<MemRequest> memoryBatch_; // the serial phase's buffers, reused
+  std::vector<SyncRequest> syncBatch_;
 };
 
 TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &chip,
@@ -145,6 +152,7 @@ TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &ch
   for (size_t k = 0; k < code.size(); ++k) {
     const DecodedInsn &d = code[k];
     TimingInsn &ti = insns_[k];
+    ti.fetchBank = static_cast<uint32_t>(k % config_.icache.banks);
     if (d.op >= isa::NumOps)
       continue; // faults when executed
     const isa::InsnInfo &info = isa::info(static_cast<isa::Op>(d.op));
@@ -179,8 +187,11 @@ TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &ch
     Tm &tm = tms_.emplace_back(l1);
     tm.index = m;
     tm.tps.resize(chip.tps);
-    for (uint32_t p = 0; p < chip.tps; ++p)
+    tm.wake.assign(chip.tps, 0);
+    for (uint32_t p = 0; p < chip.tps; ++p) {
       tm.tps[p].t = &threads_[size_t(m) * chip.tps + p];
+      tm.tps[p].fetchBase = (p % config_.icache.count) * config_.icache.banks;
+    }
     tm.l1BankLine.assign(l1.banks, 0);
     tm.fetchUsed.assign(size_t(config_.icache.count) * config_.icache.banks, 0);
   }
@@ -194,7 +205,7 @@ TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &ch
   semaphores_.resize(chip.numGlobals);
 }
 
-void TimingMachine::Impl::charge(Tp &tp, uint64_t now, TmStats &s) {
+inline void TimingMachine::Impl::charge(Tp &tp, uint64_t now, TmStats &s) {
   const uint64_t cycles = now - tp.stallSince;
   switch (tp.stall) {
   case Stall::None:
@@ -221,10 +232,12 @@ void TimingMachine::Impl::charge(Tp &tp, uint64_t now, TmStats &s) {
   tp.stall = Stall::None;
 }
 
-void TimingMachine::Impl::finishThread(Tm &tm, Tp &tp, uint64_t cycle) {
+void TimingMachine::Impl::finishThread(Tm &tm, uint32_t p, uint64_t cycle) {
+  Tp &tp = tm.tps[p];
   tp.done = true;
+  ++tm.doneCount;
   tp.doneCycle = cycle;
-  tp.wake = Never;
+  tm.wake[p] = Never;
   tm.lastDone = std::max(tm.lastDone, cycle + 1);
 }
 
@@ -232,11 +245,38 @@ void TimingMachine::Impl::finishThread(Tm &tm, Tp &tp, uint64_t cycle) {
 // order (operands, instruction fetch, functional unit, L1 bank), then execution.
 void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   Tp &tp = tm.tps[p];
+  uint64_t &wake = tm.wake[p];
   ThreadState &t = *tp.t;
   TmStats &s = tm.stats;
-  charge(tp, now, s);
   const uint32_t pc = t.pc;
   const TimingInsn &ti = insns_[pc];
+  const InstructionCacheConfig &ic = config_.icache;
+  uint8_t &fetch = tm.fetchUsed[tp.fetchBase + ti.fetchBank];
+
+  // Fast path for a TP that already waits for a fetch slot or a unit: its operands stay ready,
+  // so only those two checks can change; the stall keeps running (charged when it ends).
+  if (tp.stall == Stall::Fetch || tp.stall == Stall::Unit) {
+    if (fetch >= ic.fetchesPerBank) {
+      if (tp.stall != Stall::Fetch) {
+        charge(tp, now, s);
+        tp.stall = Stall::Fetch;
+        tp.stallSince = now;
+      }
+      wake = now + 1;
+      return;
+    }
+    if (ti.pooled && tm.unitUsed[ti.unit] >= config_.units[ti.unit].count) {
+      if (tp.stall != Stall::Unit) {
+        charge(tp, now, s);
+        tp.stall = Stall::Unit;
+        tp.stallDetail = ti.unit;
+        tp.stallSince = now;
+      }
+      wake = now + 1;
+      return;
+    }
+  }
+  charge(tp, now, s);
 
   // Scoreboard: every source, and the destination (no two writes of a register in flight).
   uint64_t ready = tp.ready[ti.src[0]];
@@ -251,22 +291,20 @@ void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     tp.stall = producer == static_cast<uint16_t>(isa::Op::LDG) ? Stall::Memory : Stall::Dependence;
     tp.stallDetail = producer;
     tp.stallSince = now;
-    tp.wake = ready;
+    wake = ready;
     return;
   }
-  const InstructionCacheConfig &ic = config_.icache;
-  uint8_t &fetch = tm.fetchUsed[(p % ic.count) * ic.banks + pc % ic.banks];
   if (fetch >= ic.fetchesPerBank) {
     tp.stall = Stall::Fetch;
     tp.stallSince = now;
-    tp.wake = now + 1;
+    wake = now + 1;
     return;
   }
   if (ti.pooled && tm.unitUsed[ti.unit] >= config_.units[ti.unit].count) {
     tp.stall = Stall::Unit;
     tp.stallDetail = ti.unit;
     tp.stallSince = now;
-    tp.wake = now + 1;
+    wake = now + 1;
     return;
   }
   const DecodedInsn &d = ctx_.code[pc];
@@ -279,7 +317,7 @@ void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
       ++s.l1.bankConflicts;
       tp.stall = Stall::BankConflict;
       tp.stallSince = now;
-      tp.wake = now + 1;
+      wake = now + 1;
       return;
     }
     bank = line + 1;
@@ -303,17 +341,17 @@ void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     tp.syncArrival = now;
     tp.stall = Stall::Sync;
     tp.stallSince = now + 1;
-    tp.wake = Never;
+    wake = Never;
     tm.syncs.push_back({now, tm.index, p});
     return;
   case StepResult::Halt:
     t.status = ThreadStatus::Halted;
-    finishThread(tm, tp, now);
+    finishThread(tm, p, now);
     return;
   default: // a fault, recorded in the thread
     t.status = ThreadStatus::Faulted;
     tm.faulted = true;
-    finishThread(tm, tp, now);
+    finishThread(tm, p, now);
     return;
   }
   if (t.executed >= chip_.maxInstructions) {
@@ -322,16 +360,16 @@ void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     t.faultAddress = 0;
     t.faultDetail = "the thread executed " + std::to_string(t.executed) + " instructions";
     tm.faulted = true;
-    finishThread(tm, tp, now);
+    finishThread(tm, p, now);
     return;
   }
-  tp.wake = now + 1;
+  wake = now + 1;
   switch (ti.kind) {
   case Kind::Plain:
     break;
   case Kind::Control:
     if (ti.latency > 1) { // the next fetch waits for the branch to resolve
-      tp.wake = now + ti.latency;
+      wake = now + ti.latency;
       tp.stall = Stall::Dependence;
       tp.stallDetail = d.op;
       tp.stallSince = now + 1;
@@ -405,10 +443,9 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
     // Rotating priority: a different TP goes first every cycle.
     uint32_t p = static_cast<uint32_t>(now % n);
     for (uint32_t k = 0; k < n; ++k, p = p + 1 == n ? 0 : p + 1) {
-      Tp &tp = tm.tps[p];
-      if (tp.wake <= now)
+      if (tm.wake[p] <= now)
         attempt(tm, p, now);
-      next = std::min(next, tp.wake);
+      next = std::min(next, tm.wake[p]);
     }
     now = next;
   }
@@ -418,7 +455,8 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
 // The serial phase, part 1: this epoch's L1 misses and stores reach the L2s and DRAM in
 // (cycle, TM, TP, issue) order; every waiting register learns when its data arrive.
 void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
-  std::vector<MemRequest> all;
+  std::vector<MemRequest> &all = memoryBatch_;
+  all.clear();
   for (Tm &tm : tms_)
     all.insert(all.end(), tm.requests.begin(), tm.requests.end());
   if (all.empty())
@@ -481,8 +519,8 @@ void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
       Tp &tp = tm.tps[w.tp];
       const uint64_t ready = tm.requestReady[w.request];
       tp.ready[w.rd] = ready;
-      if (tp.wake == Never && !tp.done && tp.stall != Stall::Sync) {
-        tp.wake = ready;
+      if (tm.wake[w.tp] == Never && !tp.done && tp.stall != Stall::Sync) {
+        tm.wake[w.tp] = ready;
         tm.nextWake = std::min(tm.nextWake, ready);
       }
     }
@@ -494,7 +532,8 @@ void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
 // The serial phase, part 2: atomics, semaphores and barriers in (cycle, TM, TP) order, through
 // step()'s resolve mode (the same global-register semantics as the functional simulator).
 void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
-  std::vector<SyncRequest> all;
+  std::vector<SyncRequest> &all = syncBatch_;
+  all.clear();
   for (Tm &tm : tms_) {
     all.insert(all.end(), tm.syncs.begin(), tm.syncs.end());
     tm.syncs.clear();
@@ -504,8 +543,7 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
   });
   auto resume = [&](uint32_t m, uint32_t p, uint64_t at) {
     Tm &tm = tms_[m];
-    Tp &tp = tm.tps[p];
-    tp.wake = at;
+    tm.wake[p] = at;
     tm.nextWake = std::min(tm.nextWake, at);
   };
   const uint32_t lat = config_.atomicLatency;
@@ -554,8 +592,8 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
       Semaphore &sem = semaphores_[k];
       if (!sem.held) {
         t.status = ThreadStatus::Faulted;
-        finishThread(tm, tp, q.cycle);
-        ++doneThreads_;
+        finishThread(tm, q.tp, q.cycle);
+        ++doneThreads_; // this epoch's count was taken before the serial phase
         if (!fault)
           fault = report(t, sim::FaultKind::SemaphoreNotHeld, k, "");
         break;
@@ -576,8 +614,8 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
     }
     default: // a fault (bad global register number)
       t.status = ThreadStatus::Faulted;
-      finishThread(tm, tp, q.cycle);
-      ++doneThreads_;
+      finishThread(tm, q.tp, q.cycle);
+      ++doneThreads_; // this epoch's count was taken before the serial phase
       if (!fault)
         fault = report(t, t.faultKind, t.faultAddress, t.faultDetail);
       break;
@@ -677,8 +715,7 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink, const TimingO
     }
     uint32_t done = 0;
     for (const Tm &tm : tms_)
-      for (const Tp &tp : tm.tps)
-        done += tp.done;
+      done += tm.doneCount;
     doneThreads_ = done;
     if (!fault) {
       resolveMemory(epochEnd);
