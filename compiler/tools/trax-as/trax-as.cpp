@@ -96,6 +96,7 @@ int main(int argc, char **argv) {
   Options.AsmVerbose = true; // comments (the encodings) are printed only in verbose mode
   std::unique_ptr<MCRegisterInfo> MRI(TheTarget->createMCRegInfo(TripleName));
   std::unique_ptr<MCAsmInfo> MAI(TheTarget->createMCAsmInfo(*MRI, TripleName, Options));
+  MAI->setPreserveAsmComments(false); // do not echo the input's comments (nor CHECK lines)
   std::unique_ptr<MCInstrInfo> MCII(TheTarget->createMCInstrInfo());
   std::unique_ptr<MCSubtargetInfo> STI(
       TheTarget->createMCSubtargetInfo(TripleName, "generic", Features));
