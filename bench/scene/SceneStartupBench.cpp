@@ -6,6 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 using namespace trax;
@@ -28,6 +29,15 @@ const std::filesystem::path &terrain() {
   return file.obj;
 }
 
+// CPU seconds of all threads so far: a figure that, unlike wall time, does not
+// depend much on how busy the shared machine is.
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto seconds = [](const timeval &t) { return t.tv_sec + t.tv_usec * 1e-6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 uint64_t bits(std::initializer_list<int> slots) {
   uint64_t mask = 0;
   for (int s : slots)
@@ -43,14 +53,19 @@ void startup(benchmark::State &state, std::optional<uint64_t> mask) {
   options.slotsRead = mask;
   SceneStats stats;
   uint64_t words = 0;
+  double cpu = 0;
   for (auto _ : state) {
+    double before = processCpuSeconds();
     MemoryImage image;
     stats = buildSceneMemory(options, image);
     words = image.size();
+    cpu += processCpuSeconds() - before;
   }
   state.counters["triangles"] = double(stats.triangles);
   state.counters["parse_s"] = stats.parseSeconds;
   state.counters["bvh_s"] = stats.bvhSeconds;
+  state.counters["layout_s"] = stats.layoutSeconds;
+  state.counters["cpu_s"] = cpu / state.iterations();
   state.counters["MiB"] = words * 4.0 / (1 << 20);
 }
 

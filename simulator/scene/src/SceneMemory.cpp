@@ -5,6 +5,11 @@
 #include "trax/scene/Tables.h"
 #include "trax/scene/ViewFile.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -205,6 +210,14 @@ private:
         bvh.order[i] = static_cast<uint32_t>(i);
     }
     stats_.nodes = bvh.nodes.size();
+    // Grow the image once for the big parts instead of copying it part by part.
+    uint64_t perTriangle = kTriangleWords +
+                           (needs_.texCoords ? kCornerAttributeWords : 0) +
+                           (needs_.normals ? kCornerAttributeWords : 0);
+    image_.words().reserve(
+        std::min<uint64_t>(options_.memoryWords,
+                           image_.size() + bvh.nodes.size() * (kNodeWords + 3) +
+                               model.triangles.size() * perTriangle + 4096));
 
     uint32_t nodes = 0;
     if (needs_.nodes)
@@ -290,33 +303,46 @@ private:
     return start;
   }
 
+  // The large parts are written through a raw pointer, in parallel over
+  // disjoint ranges (so the result does not depend on the threads).
+  template <typename Body> void forEach(size_t count, const Body &body) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 4096),
+                      [&](const tbb::blocked_range<size_t> &r) {
+                        for (size_t i = r.begin(); i < r.end(); ++i)
+                          body(i);
+                      });
+  }
+  static uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }
+
   void writeNodes(const Bvh &bvh, uint32_t start, uint32_t triangles) {
-    for (size_t i = 0; i < bvh.nodes.size(); ++i) {
+    uint32_t *words = image_.words().data() + start;
+    forEach(bvh.nodes.size(), [&](size_t i) {
       const BvhNode &node = bvh.nodes[i];
-      uint32_t at = start + static_cast<uint32_t>(i * kNodeWords);
-      for (int c = 0; c < 3; ++c)
-        image_.setFloat(at + c, node.bounds.min[c]);
-      for (int c = 0; c < 3;
-           ++c) // simtrax widens every box so that none is flat
-        image_.setFloat(at + 3 + c, node.bounds.max[c] + 0.001f);
-      image_.set(at + 6, static_cast<uint32_t>(node.count));
-      image_.set(at + 7, node.isLeaf() ? triangles + node.first * kTriangleWords
-                                       : node.first);
-    }
+      uint32_t *w = words + i * kNodeWords;
+      for (int c = 0; c < 3; ++c) {
+        w[c] = bits(node.bounds.min[c]);
+        // simtrax widens every box so that none is flat
+        w[3 + c] = bits(node.bounds.max[c] + 0.001f);
+      }
+      w[6] = static_cast<uint32_t>(node.count);
+      w[7] =
+          node.isLeaf() ? triangles + node.first * kTriangleWords : node.first;
+    });
   }
 
   // Triangles in leaf order; the object id is the position in that order, as
   // simtrax renumbers it.
   void writeTriangles(const Model &model, const Bvh &bvh, uint32_t start) {
-    for (size_t i = 0; i < bvh.order.size(); ++i) {
+    uint32_t *words = image_.words().data() + start;
+    forEach(bvh.order.size(), [&](size_t i) {
       const Triangle &tri = model.triangles[bvh.order[i]];
-      uint32_t at = start + static_cast<uint32_t>(i * kTriangleWords);
+      uint32_t *w = words + i * kTriangleWords;
       for (const glm::vec3 &p : tri.positions)
         for (int c = 0; c < 3; ++c)
-          image_.setFloat(at++, p[c]);
-      image_.set(at++, static_cast<uint32_t>(i));
-      image_.set(at++, static_cast<uint32_t>(tri.material));
-    }
+          *w++ = bits(p[c]);
+      *w++ = static_cast<uint32_t>(i);
+      *w = static_cast<uint32_t>(tri.material);
+    });
   }
 
   void writeCornerAttributes(const Model &model, const Bvh &bvh, bool needed,
@@ -329,11 +355,13 @@ private:
     }
     uint32_t start = allocate(name, bvh.order.size() * kCornerAttributeWords);
     image_.setSlot(slot, start);
-    uint32_t at = start;
-    for (uint32_t id : bvh.order)
-      for (const glm::vec3 &v : model.triangles[id].*attribute)
+    uint32_t *words = image_.words().data() + start;
+    forEach(bvh.order.size(), [&](size_t i) {
+      uint32_t *w = words + i * kCornerAttributeWords;
+      for (const glm::vec3 &v : model.triangles[bvh.order[i]].*attribute)
         for (int c = 0; c < 3; ++c)
-          image_.setFloat(at++, v[c]);
+          *w++ = bits(v[c]);
+    });
   }
 
   // Per-node tables simtrax appends for its tree-rotation experiments.
