@@ -14,7 +14,8 @@ PATH) and the old check lines of that prefix are replaced:
   `.p2align`/`.cfi_*` are left out; the line after an omitted one is a plain `P:`).
 - `.s` tests (assembler output with `-show-encoding`): one `# P: <instruction> # encoding: ...`
   under each source instruction when the counts match, else one block at the end of the file.
-- anything else: the whole output as one `P:` / `P-NEXT:` block at the end of the file.
+- anything else: the whole output as `P:` / `P-NEXT:` lines at the end of the file (a plain
+  `P:` after each blank output line).
 
 Run it after a deliberate output change and review the diff: it records what the tools do,
 it cannot know what they should do.
@@ -89,9 +90,13 @@ def run_tool(command, build):
     return result.stdout.splitlines()
 
 
+SCRATCH = "\x00scratch\x00"
+
+
 def escape(text):
     """FileCheck treats {{ and [[ specially; everything else is literal."""
     text = text.replace("{{", "{{[{][{]}}").replace("[[", "{{\\[\\[}}")
+    text = re.sub(r"\S*" + SCRATCH + r"\S*", "{{.*}}", text)
     return re.sub(r"\s+", " ", text.strip())
 
 
@@ -166,12 +171,13 @@ def update_block(lines, output, prefix, cp):
     while result and not result[-1].strip():
         result.pop()
     result.append("")
-    first = True
+    plain = True  # the first line, and any after a skipped blank one, is a plain check
     for line in output:
         if not line.strip():
+            plain = True
             continue
-        result.append("%s %s%s: %s" % (cp, prefix, "" if first else "-NEXT", escape(line)))
-        first = False
+        result.append("%s %s%s: %s" % (cp, prefix, "" if plain else "-NEXT", escape(line)))
+        plain = False
     return result
 
 
@@ -181,23 +187,30 @@ def update_test(test, build):
         lines = f.read().splitlines()
     cp = comment_prefix(test)
     changed = False
-    for run in run_lines(lines):
-        stages = [s.strip() for s in run.split("|")]
-        fc = [i for i, s in enumerate(stages) if s.startswith("FileCheck") and "%s" in s]
-        if not fc:
-            continue
-        prefixes = prefixes_of(stages[fc[0]][len("FileCheck"):].replace("%s", ""))
-        command = " | ".join(stages[:fc[0]])
-        with tempfile.TemporaryDirectory() as tmp:
-            output = run_tool(substitute(command, test, build, os.path.join(tmp, "t")), build)
-        lines = [l for l in lines if not is_check_line(l, prefixes, cp)]
-        if test.endswith(".ll"):
-            lines = update_ll(lines, output, prefixes[0])
-        elif test.endswith(".s"):
-            lines = update_s(lines, output, prefixes[0])
-        else:
-            lines = update_block(lines, output, prefixes[0], cp)
-        changed = True
+    # RUN lines run in order in one scratch directory: the ones without `FileCheck %s`
+    # prepare files (%t.o ...) for the later ones.
+    with tempfile.TemporaryDirectory() as tmp:
+        scratch = os.path.join(tmp, "t")
+        for run in run_lines(lines):
+            stages = [s.strip() for s in run.split("|")]
+            fc = [i for i, s in enumerate(stages) if s.startswith("FileCheck") and "%s" in s]
+            if not fc:
+                if not run.strip().startswith("not "):
+                    run_tool(substitute(run, test, build, scratch), build)
+                continue
+            prefixes = prefixes_of(stages[fc[0]][len("FileCheck"):].replace("%s", ""))
+            command = " | ".join(stages[:fc[0]])
+            output = run_tool(substitute(command, test, build, scratch), build)
+            # Scratch file names differ from run to run (and from lit's %t).
+            output = [l.replace(scratch, SCRATCH).replace(test, SCRATCH) for l in output]
+            lines = [l for l in lines if not is_check_line(l, prefixes, cp)]
+            if test.endswith(".ll"):
+                lines = update_ll(lines, output, prefixes[0])
+            elif test.endswith(".s"):
+                lines = update_s(lines, output, prefixes[0])
+            else:
+                lines = update_block(lines, output, prefixes[0], cp)
+            changed = True
     if not changed:
         print("update-checks: %s: no `RUN: ... | FileCheck %%s` line" % test, file=sys.stderr)
         return False
