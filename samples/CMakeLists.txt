@@ -1,0 +1,30 @@
+# The samples, each built with trax-cc for TRaX (when the backend and linker are built) and
+# for --host, and run by a test (tests/driver/run_sample.py): host output and image checked
+# against expectations, and the trax-sim image compared with the host image.
+if(NOT TARGET trax-cc)
+  return()
+endif()
+include(${CMAKE_SOURCE_DIR}/cmake/TRaXFunctions.cmake)
+set(TRAX_CC $<TARGET_FILE:trax-cc>)
+file(GLOB_RECURSE trax_sample_runtime_headers CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/runtime/include/*)
+set(TRAX_CC_DEPENDS trax-cc trax_runtime trax_host ${trax_sample_runtime_headers})
+set(trax_sample_no_trax NO_TRAX)
+if(TARGET TRaX AND TARGET trax-ld)
+  list(APPEND TRAX_CC_DEPENDS TRaX trax-ld)
+  set(trax_sample_no_trax)
+endif()
+
+set(trax_samples helloworld gradient mandelbrot spheres)
+foreach(sample ${trax_samples})
+  trax_add_executable(${sample} SOURCES ${sample}/${sample}.cpp HOST ${trax_sample_no_trax})
+  set(sim_args)
+  if(NOT trax_sample_no_trax AND TARGET trax-sim)
+    set(sim_args --program $<TARGET_PROPERTY:${sample},TRAX_OUTPUT> --sim $<TARGET_FILE:trax-sim>)
+  endif()
+  add_test(NAME sample-${sample}
+    COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/tests/driver/run_sample.py ${sample}
+      --host-program $<TARGET_PROPERTY:${sample}-host,TRAX_OUTPUT> ${sim_args}
+      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/${sample}-run
+      --expected ${CMAKE_CURRENT_SOURCE_DIR}/${sample}/expected.txt)
+endforeach()
