@@ -87,8 +87,15 @@ void Linker::applyRelocations() {
         uint32_t S;
         const OutputSection *TargetSection;
         bool Resolved = symbolAddress(*Member->File, Sym, S, TargetSection);
-        if (!Resolved && Out != Text.get() && Out != Rodata.get() && Out != Data.get())
-          S = 0; // debug information about removed code
+        bool Debug = Out != Text.get() && Out != Rodata.get() && Out != Data.get();
+        if (!Resolved && !Debug && Sym.Section && Sym.Section->Discarded) {
+          Diag.error(location(*Member, R.Offset) + ": relocation " + relocationName(R.Type) +
+                     " refers to '" + Sym.Name + "' in a discarded COMDAT section of " +
+                     Member->File->Name);
+          continue;
+        }
+        if (!Resolved)
+          S = 0; // debug information about removed code, or an undefined weak symbol
         int64_t Value = int64_t(S) + R.Addend;
         uint32_t P = Out->Address + Member->OutputOffset + R.Offset;
         uint8_t *Field = Out->Data.data() + Member->OutputOffset + R.Offset;
