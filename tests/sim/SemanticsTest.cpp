@@ -20,11 +20,18 @@ constexpr uint32_t QNaN = 0x7fc00000u, PInf = 0x7f800000u, NInf = 0xff800000u, N
 constexpr uint32_t MinDenorm = 0x00000001u, MaxDenorm = 0x007fffffu, MinNormal = 0x00800000u;
 constexpr uint32_t SNaN = 0x7fa00001u, NegNaNPayload = 0xffc12345u;
 
-// Ops checked in this file; a test below fails if a table op is checked nowhere.
+// Ops checked in this file, declared next to the test that checks them (ctest runs every
+// test in its own process, so the list cannot be collected at run time); the last test fails
+// if a table op is checked nowhere.
 std::set<Op> &covered() {
   static std::set<Op> s;
   return s;
 }
+bool covers(std::initializer_list<Op> ops) {
+  covered().insert(ops.begin(), ops.end());
+  return true;
+}
+#define TRAX_COVERS(NAME, ...) [[maybe_unused]] const bool covers##NAME = covers({__VA_ARGS__});
 
 uint32_t exec(Op op, uint32_t a, uint32_t b = 0, uint32_t c = 0, ChipConfig chip = test::smallChip()) {
   covered().insert(op);
@@ -56,6 +63,7 @@ uint32_t execImm(Op op, uint32_t a, int32_t imm) {
   return r.reg(a3);
 }
 
+TRAX_COVERS(IntegerAluWrapsAndShiftsUseLowFiveBits, Op::ADD, Op::SUB, Op::AND, Op::OR, Op::XOR, Op::SLL, Op::SRL, Op::SRA, Op::SLT, Op::SLTU)
 TEST(Semantics, IntegerAluWrapsAndShiftsUseLowFiveBits) {
   EXPECT_EQ(exec(Op::ADD, 0x7fffffffu, 1), 0x80000000u);
   EXPECT_EQ(exec(Op::ADD, 0xffffffffu, 1), 0u);
@@ -81,6 +89,7 @@ TEST(Semantics, IntegerAluWrapsAndShiftsUseLowFiveBits) {
   EXPECT_EQ(exec(Op::SLTU, 5, 5), 0u);
 }
 
+TRAX_COVERS(ImmediateForms, Op::ADDI, Op::ANDI, Op::ORI, Op::XORI, Op::SLTI, Op::SLTIU, Op::SLLI, Op::SRLI, Op::SRAI, Op::LUI)
 TEST(Semantics, ImmediateForms) {
   EXPECT_EQ(execImm(Op::ADDI, 5, -6), 0xffffffffu);
   EXPECT_EQ(execImm(Op::ADDI, 0x7fffffffu, 1), 0x80000000u);
@@ -108,6 +117,7 @@ TEST(Semantics, ImmediateForms) {
   EXPECT_EQ(r.reg(a5), 0u);
 }
 
+TRAX_COVERS(MultiplyAndDivide, Op::MUL, Op::MULH, Op::MULHU, Op::DIV, Op::DIVU, Op::REM, Op::REMU)
 TEST(Semantics, MultiplyAndDivide) {
   EXPECT_EQ(exec(Op::MUL, 0x10000u, 0x10000u), 0u);
   EXPECT_EQ(exec(Op::MUL, 0xffffffffu, 0xffffffffu), 1u);
@@ -140,6 +150,7 @@ TEST(Semantics, DivisionByZeroFaults) {
   }
 }
 
+TRAX_COVERS(FloatArithmeticIeee, Op::FADD, Op::FSUB, Op::FMUL)
 TEST(Semantics, FloatArithmeticIeee) {
   EXPECT_EQ(exec(Op::FADD, f2u(1.5f), f2u(2.25f)), f2u(3.75f));
   EXPECT_EQ(exec(Op::FADD, f2u(1.0f), f2u(0x1p-24f)), f2u(1.0f)); // tie to even
@@ -161,6 +172,7 @@ TEST(Semantics, FloatArithmeticIeee) {
   EXPECT_EQ(exec(Op::FMUL, f2u(3.0f), f2u(1.0f / 3.0f)), f2u(3.0f * (1.0f / 3.0f)));
 }
 
+TRAX_COVERS(FloatMinMaxSignCompare, Op::FMIN, Op::FMAX, Op::FSGNJ, Op::FABS, Op::FNEG, Op::FEQ, Op::FLT, Op::FLE)
 TEST(Semantics, FloatMinMaxSignCompare) {
   EXPECT_EQ(exec(Op::FMIN, f2u(1.0f), f2u(-1.0f)), f2u(-1.0f));
   EXPECT_EQ(exec(Op::FMIN, 0, NZero), NZero);
@@ -188,6 +200,7 @@ TEST(Semantics, FloatMinMaxSignCompare) {
   EXPECT_EQ(exec(Op::FLE, PInf, QNaN), 0u);
 }
 
+TRAX_COVERS(Conversions, Op::FCVT_S_W, Op::FCVT_S_WU, Op::FCVT_W_S, Op::FCVT_WU_S)
 TEST(Semantics, Conversions) {
   EXPECT_EQ(exec(Op::FCVT_S_W, 0xffffffffu), f2u(-1.0f));
   EXPECT_EQ(exec(Op::FCVT_S_W, 0x80000000u), f2u(-2147483648.0f));
@@ -210,6 +223,7 @@ TEST(Semantics, Conversions) {
   EXPECT_EQ(exec(Op::FCVT_WU_S, NegNaNPayload), 0u);
 }
 
+TRAX_COVERS(SpecialFunctionEdges, Op::FDIV, Op::FRCP, Op::FSQRT, Op::FRSQRT, Op::FRCPA, Op::FRSQRTA, Op::FDIVA)
 TEST(Semantics, SpecialFunctionEdges) {
   EXPECT_EQ(exec(Op::FDIV, f2u(1.0f), f2u(3.0f)), f2u(1.0f / 3.0f));
   EXPECT_EQ(exec(Op::FDIV, f2u(1.0f), 0), PInf);
@@ -245,6 +259,7 @@ TEST(Semantics, SpecialFunctionEdges) {
   EXPECT_NEAR(std::bit_cast<float>(exec(Op::FDIVA, f2u(1.0f), f2u(3.0f))), 1.0f / 3.0f, 1e-5f);
 }
 
+TRAX_COVERS(FusedMultiplyAddNeedsTheFeature, Op::FMADD, Op::FMSUB, Op::FNMADD, Op::FNMSUB)
 TEST(Semantics, FusedMultiplyAddNeedsTheFeature) {
   ChipConfig fma = test::smallChip();
   fma.fma = true;
@@ -264,6 +279,7 @@ TEST(Semantics, FusedMultiplyAddNeedsTheFeature) {
   EXPECT_NE(r.result.fault->message.find("fmadd"), std::string::npos);
 }
 
+TRAX_COVERS(LocalLoadsAndStores, Op::LB, Op::LBU, Op::LH, Op::LHU, Op::LW, Op::SB, Op::SH, Op::SW)
 TEST(Semantics, LocalLoadsAndStores) {
   for (Op op : {Op::LB, Op::LBU, Op::LH, Op::LHU, Op::LW, Op::SB, Op::SH, Op::SW})
     covered().insert(op);
@@ -291,6 +307,7 @@ TEST(Semantics, LocalLoadsAndStores) {
   EXPECT_EQ(r.reg(a6), 0x00f3be00u);
 }
 
+TRAX_COVERS(GlobalMemoryAndHeader, Op::LDG, Op::STG)
 TEST(Semantics, GlobalMemoryAndHeader) {
   covered().insert(Op::LDG);
   covered().insert(Op::STG);
@@ -310,6 +327,7 @@ TEST(Semantics, GlobalMemoryAndHeader) {
   EXPECT_EQ(r.machine->readGlobal(r.reg(a1) + 5), 0x12345678u);
 }
 
+TRAX_COVERS(BranchesAndJumps, Op::BEQ, Op::BNE, Op::BLT, Op::BGE, Op::BLTU, Op::BGEU, Op::JAL, Op::JALR)
 TEST(Semantics, BranchesAndJumps) {
   for (Op op : {Op::BEQ, Op::BNE, Op::BLT, Op::BGE, Op::BLTU, Op::BGEU, Op::JAL, Op::JALR})
     covered().insert(op);
@@ -358,6 +376,7 @@ TEST(Semantics, BranchesAndJumps) {
   EXPECT_NE(r.reg(ra), 0u);
 }
 
+TRAX_COVERS(ThreadInformationRandAndClock, Op::THREADID, Op::COREID, Op::L2ID, Op::RAND, Op::CLOCK)
 TEST(Semantics, ThreadInformationRandAndClock) {
   for (Op op : {Op::THREADID, Op::COREID, Op::L2ID, Op::RAND, Op::CLOCK})
     covered().insert(op);
@@ -392,6 +411,7 @@ TEST(Semantics, ThreadInformationRandAndClock) {
   EXPECT_NE(seeded.reg(a3, 7), r.reg(a3, 7));
 }
 
+TRAX_COVERS(Printing, Op::PRINTI, Op::PRINTF, Op::PRINT, Op::HALT)
 TEST(Semantics, Printing) {
   for (Op op : {Op::PRINTI, Op::PRINTF, Op::PRINT, Op::HALT})
     covered().insert(op);
