@@ -10,6 +10,7 @@ packages=(
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev nlohmann-json3-dev
   libtinyobjloader-dev zlib1g-dev libzstd-dev libedit-dev libcurl4-openssl-dev libxml2-dev
   libffi-dev libncurses-dev
+  libclang-rt-19-dev
 )
 
 missing=()
