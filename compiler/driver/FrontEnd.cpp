@@ -76,8 +76,12 @@ std::vector<std::string> clangArguments(const Options &o, const Toolchain &t,
       "-D__TRAX__=1"};
   if (o.debugInfo)
     args.push_back("-g");
-  if (o.approxSpecial)
-    args.push_back("-D__TRAX_APPROX__=1");
+  if (o.approxSpecial) {
+    // arcp/afn on divides and square roots: the backend then selects
+    // frcpa/frsqrta/fdiva.
+    args.insert(args.end(),
+                {"-freciprocal-math", "-fapprox-func", "-D__TRAX_APPROX__=1"});
+  }
   if (o.fma)
     args.push_back("-D__TRAX_FMA__=1");
   for (const std::string &a : o.frontEndArgs)

@@ -199,8 +199,10 @@ private:
     if (options_.stage == Stage::Compile) {
       // Objects stay bitcode: the whole program is optimised again when it is
       // linked.
-      optimizeModule(module, targetMachine(false), options_.optLevel,
-                     Pipeline::PreLink);
+      // No TargetMachine: the bitcode must not depend on whether (or which)
+      // backend library is loadable; target-specific optimisation happens at
+      // link time.
+      optimizeModule(module, nullptr, options_.optLevel, Pipeline::PreLink);
       std::string out =
           outputName(replaceExtension(input, options_.emitLLVM ? "bc" : "o"));
       return writeIR(module, out, false) ? 0 : 1;
