@@ -19,6 +19,17 @@ if(TRAX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets (fuzz/, docs/reliability.md): clang only. Every target of such a build is
+# instrumented for coverage and ASan+UBSan, so the fuzzers see the parsers' branches.
+option(TRAX_FUZZ "Build the libFuzzer targets (clang only) and their timed ctest runs" OFF)
+if(TRAX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TRAX_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-19)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_package(Threads REQUIRED)
@@ -47,7 +58,7 @@ target_include_directories(trax_isa_headers INTERFACE ${TRAX_GENERATED_DIR})
 add_dependencies(trax_isa_headers trax_isa_gen)
 
 # Components; each directory owns its targets and its tests.
-foreach(dir simulator compiler runtime cmake samples tests bench)
+foreach(dir simulator compiler runtime cmake samples tests bench fuzz)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
