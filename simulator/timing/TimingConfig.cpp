@@ -27,7 +27,7 @@ TimingConfig::TimingConfig() {
   // ignored), global accesses are limited by the L1 banks, atomics by the chip-wide unit.
   unit(Unit::LOCAL) = {1, 1};
   unit(Unit::GLOBAL) = {1, 1};
-  unit(Unit::ATOMIC) = {1, 1};
+  unit(Unit::ATOMIC) = {4, 1};
 }
 
 namespace {
@@ -76,8 +76,10 @@ void TimingConfig::validate() const {
       dram.controllerNs < 0)
     throw TimingConfigError("DRAM timings must be non-negative and the bandwidth positive");
   if (icache.count == 0 || icache.banks == 0 || icache.fetchesPerBank == 0 ||
-      icache.count > 1024 || icache.banks > 1024)
-    throw TimingConfigError("ICACHE count, banks and fetches per bank must be 1 to 1024");
+      icache.count > 1024 || icache.banks > 1024 || icache.count * icache.banks > 65536 ||
+      icache.fetchesPerBank > 255)
+    throw TimingConfigError("ICACHE needs 1 to 1024 caches, 1 to 1024 banks (65536 in all) and "
+                            "1 to 255 fetches per bank");
   if (atomicLatency == 0 || barrierLatency == 0)
     throw TimingConfigError("ATOMIC and BARRIER latencies must be at least 1 cycle");
   if (!(clockGHz > 0.001 && clockGHz < 1000))
@@ -196,7 +198,7 @@ void parseTimingConfig(std::string_view text, const std::string &name, TimingCon
       l.arity(4, 4, "ICACHE caches-per-TM banks fetches-per-bank-per-cycle");
       config.icache.count = static_cast<uint32_t>(l.integer(1, 1, 1024));
       config.icache.banks = static_cast<uint32_t>(l.integer(2, 1, 1024));
-      config.icache.fetchesPerBank = static_cast<uint32_t>(l.integer(3, 1, 1024));
+      config.icache.fetchesPerBank = static_cast<uint32_t>(l.integer(3, 1, 255));
     } else if (key == "DRAM") {
       if (l.size() == 2 && l.words[1] == "flat") {
         config.dram.flat = true;

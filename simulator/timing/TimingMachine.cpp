@@ -51,6 +51,14 @@ struct Tp {
   uint16_t producer[RegisterSlots] = {};
 };
 
+// What a TP stalled on instruction fetch or a functional unit waits for (Tm::waiting).
+struct WaitFor {
+  enum Kind : uint8_t { None, Fetch, Unit };
+  uint16_t fetch = 0; // index into Tm::fetchUsed
+  uint8_t unit = 0;
+  Kind kind = None;
+};
+
 struct MemRequest {
   uint64_t arrival; // cycle it reaches the L2 (or memory)
   uint32_t tm, tp, seq;
@@ -75,6 +83,7 @@ struct Tm {
   // First cycle worth an issue attempt per TP (Never: blocked or done), apart from the rest of
   // the TP's state so the per-cycle scan stays in a few cache lines.
   std::vector<uint64_t> wake;
+  std::vector<WaitFor> waiting;
   uint64_t nextWake = 0;
   TmStats stats;
   CacheTags l1;
@@ -101,7 +110,7 @@ struct TimingMachine::Impl {
   TimingResult run(const sim::OutputSink &sink, const TimingOptions &options);
 
   void runTm(Tm &tm, uint64_t start, uint64_t end);
-  void attempt(Tm &tm, uint32_t p, uint64_t now);
+  inline void attempt(Tm &tm, uint32_t p, uint64_t now);
   void charge(Tp &tp, uint64_t now, TmStats &s);
   void resolveMemory(uint64_t epochEnd);
   void resolveSync(std::optional<sim::FaultReport> &fault);
@@ -133,6 +142,8 @@ struct TimingMachine::Impl {
   uint64_t barrierLastArrival_ = 0;
   uint32_t doneThreads_ = 0;
   uint32_t log2LineWords_ = 4;
+  uint32_t fetchesPerBank_ = 1;
+  std::array<uint32_t, NumUnits> unitCount_{}; // pooled units per TM; unlimited for the others
   std::vector<MemRequest> memoryBatch_; // the serial phase's buffers, reused
   std::vector<SyncRequest> syncBatch_;
 };
@@ -180,6 +191,9 @@ TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &ch
       ti.kind = Kind::Control;
   }
 
+  fetchesPerBank_ = config_.icache.fetchesPerBank;
+  for (unsigned u = 0; u < NumUnits; ++u)
+    unitCount_[u] = config_.units[u].count;
   log2LineWords_ = config_.l1.enabled ? config_.l1.log2LineWords : config_.l2.log2LineWords;
   CacheConfig l1 = config_.l1;
   tms_.reserve(chip.tms);
@@ -188,6 +202,7 @@ TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &ch
     tm.index = m;
     tm.tps.resize(chip.tps);
     tm.wake.assign(chip.tps, 0);
+    tm.waiting.assign(chip.tps, WaitFor{});
     for (uint32_t p = 0; p < chip.tps; ++p) {
       tm.tps[p].t = &threads_[size_t(m) * chip.tps + p];
       tm.tps[p].fetchBase = (p % config_.icache.count) * config_.icache.banks;
@@ -243,7 +258,7 @@ void TimingMachine::Impl::finishThread(Tm &tm, uint32_t p, uint64_t cycle) {
 
 // One issue attempt of TP p in cycle `now`: the in-order, single-issue pipeline's checks in
 // order (operands, instruction fetch, functional unit, L1 bank), then execution.
-void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
+inline void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   Tp &tp = tm.tps[p];
   uint64_t &wake = tm.wake[p];
   ThreadState &t = *tp.t;
@@ -443,9 +458,30 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
     // Rotating priority: a different TP goes first every cycle.
     uint32_t p = static_cast<uint32_t>(now % n);
     for (uint32_t k = 0; k < n; ++k, p = p + 1 == n ? 0 : p + 1) {
-      if (tm.wake[p] <= now)
-        attempt(tm, p, now);
-      next = std::min(next, tm.wake[p]);
+      uint64_t &wake = tm.wake[p];
+      if (wake <= now) {
+        // A TP that waits for a fetch slot or a unit that are still taken keeps waiting, its
+        // stall running on: decided from the compact wait record, without touching the TP.
+        WaitFor &w = tm.waiting[p];
+        if (w.kind == WaitFor::Fetch && tm.fetchUsed[w.fetch] >= fetchesPerBank_) {
+          wake = now + 1;
+        } else if (w.kind == WaitFor::Unit && tm.fetchUsed[w.fetch] < fetchesPerBank_ &&
+                   tm.unitUsed[w.unit] >= unitCount_[w.unit]) {
+          wake = now + 1;
+        } else {
+          attempt(tm, p, now);
+          const Tp &tp = tm.tps[p];
+          if (tp.stall == Stall::Fetch || tp.stall == Stall::Unit) {
+            const TimingInsn &ti = insns_[tp.t->pc];
+            w.fetch = static_cast<uint16_t>(tp.fetchBase + ti.fetchBank);
+            w.unit = ti.unit;
+            w.kind = tp.stall == Stall::Fetch ? WaitFor::Fetch : WaitFor::Unit;
+          } else {
+            w.kind = WaitFor::None;
+          }
+        }
+      }
+      next = std::min(next, wake);
     }
     now = next;
   }

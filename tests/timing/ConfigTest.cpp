@@ -28,6 +28,9 @@ TEST(TimingConfig, DefaultsAreSimtraxs) {
   EXPECT_EQ(c.icache.banks, 1u);
   EXPECT_EQ(c.icache.fetchesPerBank, 2u);
   EXPECT_EQ(c.clockGHz, 1.0);
+  EXPECT_EQ(c.atomicLatency, 4u);
+  EXPECT_EQ(c.barrierLatency, 4u);
+  EXPECT_EQ(c.minimumSharedLatency(), 4u); // L1 1 + L2 3
   EXPECT_NO_THROW(c.validate());
 }
 

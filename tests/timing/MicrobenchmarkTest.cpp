@@ -167,13 +167,13 @@ TEST(Microbenchmark, L1BankConflict) {
 TEST(Microbenchmark, AtomicIncContention) {
   // 4 TMs x 8 TPs each issue atomicinc in cycle 0. The chip-wide unit serves one per cycle in
   // (cycle, TM, TP) order, i.e. thread-id order: thread k gets k, is served in cycle k and
-  // resumes (latency 1) in k + 1, where it halts. The run takes 32 + 1 cycles and the
-  // threads queue 0 + 1 + .. + 31 cycles.
+  // resumes (ATOMIC latency 1) in k + 1, where it halts. The run takes 32 + 1 cycles and the
+  // threads queue 0 + 1 + .. + 31 cycles. With the default latency 4: 32 + 4 cycles.
   ProgramBuilder p;
   p.r(Op::GINC, a0, zero);
   p.halt();
   for (unsigned hostThreads : {1u, 2u}) {
-    auto r = run(p, chip(4, 8, hostThreads), config("ICACHE 1 1 8\nBLT 1 8"));
+    auto r = run(p, chip(4, 8, hostThreads), config("ICACHE 1 1 8\nBLT 1 8\nATOMIC 1"));
     ASSERT_FALSE(r.result.fault) << r.result.fault->message;
     EXPECT_EQ(r.stats().cycles, 33u);
     EXPECT_EQ(r.stats().atomics, 32u);
@@ -182,13 +182,16 @@ TEST(Microbenchmark, AtomicIncContention) {
       EXPECT_EQ(r.reg(a0, k), k);
     EXPECT_EQ(r.machine->globalRegister(0), 32u);
     test::expectCyclesAccountedFor(r.stats());
+    EXPECT_EQ(run(p, chip(4, 8, hostThreads), config("ICACHE 1 1 8\nBLT 1 8")).stats().cycles,
+              36u);
   }
 }
 
 TEST(Microbenchmark, BarrierWaitsForTheLastArrival) {
   // TP0 branches over the work and reaches the barrier in c2; TP1 runs frcp in c2 and the
-  // dependent fadd in c18, the barrier in c19. Release after the last arrival + 1: both halt
-  // in c20; 21 cycles. TP0 waits at the barrier from c3 to c19: 17 cycles.
+  // dependent fadd in c18, the barrier in c19. Release after the last arrival + 1 (BARRIER 1):
+  // both halt in c20; 21 cycles. TP0 waits at the barrier from c3 to c19: 17 cycles. With the
+  // default latency 4: 24 cycles.
   ProgramBuilder p;
   auto skip = p.newLabel();
   p.r(Op::THREADID, t(0), zero);          // c0
@@ -198,12 +201,13 @@ TEST(Microbenchmark, BarrierWaitsForTheLastArrival) {
   p.bind(skip);
   p.op0(Op::BARRIER);                     // TP0 c2, TP1 c19
   p.halt();                               // c20
-  auto r = run(p, chip(1, 2), config("INTADD 1 2\nBLT 1 2"));
+  auto r = run(p, chip(1, 2), config("INTADD 1 2\nBLT 1 2\nBARRIER 1"));
   ASSERT_FALSE(r.result.fault) << r.result.fault->message;
   EXPECT_EQ(r.stats().cycles, 21u);
   EXPECT_EQ(r.stats().barriers, 1u);
   EXPECT_EQ(r.stats().total.syncStalls, 17u);
   test::expectCyclesAccountedFor(r.stats());
+  EXPECT_EQ(run(p, chip(1, 2), config("INTADD 1 2\nBLT 1 2")).stats().cycles, 24u);
 }
 
 } // namespace

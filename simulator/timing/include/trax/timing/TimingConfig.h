@@ -63,8 +63,11 @@ struct TimingConfig {
   CacheConfig l2{true, 3, 131072, 8, 4};
   DramConfig dram;
   InstructionCacheConfig icache;
-  uint32_t atomicLatency = 1;   // global-register operations, one served per cycle chip-wide
-  uint32_t barrierLatency = 1;  // from the last arrival to the release
+  // Global-register operations: one served per cycle chip-wide, the result back this many
+  // cycles later (a round trip to the chip-wide unit, as long as an L2 hit's: our choice, not
+  // simtrax's); barriers: from the last arrival to the release.
+  uint32_t atomicLatency = 4;
+  uint32_t barrierLatency = 4;
   double clockGHz = 1.0;
 
   TimingConfig(); // simtrax's defaults

@@ -1,0 +1,106 @@
+// Speed of the cycle-level model (docs/timing.md "Speed"): the builder-made ray caster (primary
+// and shadow rays) on the Cornell box, 32 TMs x 32 TPs, 4 instruction caches x 16 banks per TM
+// (simtrax's course configuration), with 1 and 2 host threads. Checks that cycles, statistics
+// and the image are the same for both and that the image is the functional simulator's.
+// Run: ninja bench-timing (or build/bin/trax-bench-timing [width height [config-file]]).
+#include "RayCastProgram.h"
+
+#include "trax/scene/SceneMemory.h"
+#include "trax/sim/Machine.h"
+#include "trax/timing/TimingMachine.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+
+using namespace trax;
+
+namespace {
+
+MemoryImage cornellImage(uint32_t width, uint32_t height, const sim::ChipConfig &chip) {
+  MemoryImage image;
+  sim::addFrameBuffer(image, width, height, chip.tms);
+  scene::SceneOptions options;
+  const std::string dir = std::string(TRAX_SOURCE_DIR) + "/samples/cornell/";
+  options.model = dir + "cornell.obj";
+  options.viewFile = dir + "cornell.view";
+  options.lightFile = dir + "cornell.light";
+  options.width = static_cast<int>(width);
+  options.height = static_cast<int>(height);
+  options.numTMs = static_cast<int>(chip.tms);
+  options.numThreads = static_cast<int>(chip.tms * chip.tps);
+  options.memoryWords = chip.globalWords;
+  scene::addSceneParts(options, image);
+  return image;
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+  const uint32_t width = argc > 1 ? std::atoi(argv[1]) : 128;
+  const uint32_t height = argc > 2 ? std::atoi(argv[2]) : 128;
+  timing::TimingConfig config;
+  if (argc > 3) {
+    config = timing::loadTimingConfigFile(argv[3]);
+  } else {
+    config.icache = {4, 16, 2};
+  }
+  sim::ChipConfig chip; // 32 x 32
+  const sim::Program program = timing::bench::rayCastProgram().program("raycast");
+  const MemoryImage image = cornellImage(width, height, chip);
+  const uint32_t fb = image.slot(TRAX_START_FB), fbWords = width * height * 3;
+
+  std::vector<uint32_t> reference(fbWords);
+  {
+    chip.hostThreads = 1;
+    sim::Machine functional(program, chip, image);
+    sim::RunResult r = functional.run([](std::string_view) {});
+    if (r.fault) {
+      std::fprintf(stderr, "functional run: %s\n", r.fault->message.c_str());
+      return 1;
+    }
+    for (uint32_t k = 0; k < fbWords; ++k)
+      reference[k] = functional.readGlobal(fb + k);
+  }
+  std::printf("ray cast (primary + shadow) of the Cornell box, %ux%u, %u TMs x %u TPs, "
+              "%u icaches x %u banks per TM, %s DRAM\n",
+              width, height, chip.tms, chip.tps, config.icache.count, config.icache.banks,
+              config.dram.flat ? "flat" : "banked");
+  std::printf("%-13s %12s %14s %10s %10s %12s %14s\n", "host threads", "cycles", "instructions",
+              "wall s", "CPU s", "M instr/s", "M instr/CPU-s");
+  int status = 0;
+  std::optional<nlohmann::json> first;
+  for (unsigned threads : {1u, 2u}) {
+    chip.hostThreads = threads;
+    timing::TimingMachine machine(program, chip, config, image);
+    const std::clock_t cpu0 = std::clock();
+    timing::TimingResult r = machine.run([](std::string_view) {});
+    const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+    if (r.fault) {
+      std::fprintf(stderr, "timing run: %s\n", r.fault->message.c_str());
+      return 1;
+    }
+    const timing::TimingStats &s = r.stats;
+    std::printf("%-13u %12llu %14llu %10.3f %10.3f %12.2f %14.2f\n", threads,
+                (unsigned long long)s.cycles, (unsigned long long)s.total.issued, s.hostSeconds,
+                cpu, s.total.issued / s.hostSeconds / 1e6, s.total.issued / cpu / 1e6);
+    for (uint32_t k = 0; k < fbWords; ++k)
+      if (machine.readGlobal(fb + k) != reference[k]) {
+        std::fprintf(stderr, "error: the image differs from the functional simulator's\n");
+        status = 1;
+        break;
+      }
+    nlohmann::json j = timing::timingStatsJson(s, config);
+    j.erase("host");
+    if (!first) {
+      first = j;
+      std::fputs(timing::timingSummary(s, config).c_str(), stdout);
+    } else if (j != *first) {
+      std::fprintf(stderr, "error: statistics differ between 1 and %u host threads\n", threads);
+      status = 1;
+    }
+  }
+  return status;
+}
