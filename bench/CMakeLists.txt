@@ -1,5 +1,5 @@
 # Benchmarks (Google Benchmark), one directory per component; run by hand, not by ctest.
-foreach(dir scene sim)
+foreach(dir scene sim timing)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
