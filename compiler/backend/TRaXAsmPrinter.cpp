@@ -132,6 +132,10 @@ void TRaXAsmPrinter::emitInstruction(const MachineInstr *MI) {
   case TRaX::PseudoBR: // jal zero, target
     lowerOperand(MI->getOperand(0), Op);
     return emitJump(TRaX::JAL, TRaX::R0, Op);
+  case TRaX::PseudoTRAP:
+    OutStreamer->AddComment("trap: the all-zero word is an illegal instruction");
+    OutStreamer->emitIntValue(0, 4);
+    return;
   case TRaX::PseudoBRIND: // jalr zero, rs1, 0
     return emitJump(TRaX::JALR, TRaX::R0,
                     MCOperand::createReg(MI->getOperand(0).getReg()));

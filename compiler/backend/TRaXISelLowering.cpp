@@ -68,6 +68,8 @@ TRaXTargetLowering::TRaXTargetLowering(const TargetMachine &TM,
                      MVT::i32, Expand);
   // Global registers are sequentially consistent and each thread is in order.
   setOperationAction(ISD::ATOMIC_FENCE, MVT::Other, Custom);
+  setOperationAction({ISD::TRAP, ISD::DEBUGTRAP}, MVT::Other, Legal);
+  setOperationAction({ISD::FRAMEADDR, ISD::RETURNADDR}, MVT::i32, Custom);
 
   // Floating point: binary32 only; f64 is softened to library calls.
   setOperationAction({ISD::FREM, ISD::FPOW, ISD::FSIN, ISD::FCOS, ISD::FSINCOS,
@@ -174,6 +176,24 @@ SDValue TRaXTargetLowering::LowerOperation(SDValue Op, SelectionDAG &DAG) const 
     return lowerVASTART(Op, DAG);
   case ISD::ATOMIC_FENCE:
     return Op.getOperand(0);
+  case ISD::FRAMEADDR:
+  case ISD::RETURNADDR: {
+    SDLoc DL(Op);
+    if (Op.getConstantOperandVal(0) != 0) {
+      reportUnsupported(DAG, DL,
+                        "TRaX frames have no back chain: only depth 0 of "
+                        "llvm.frameaddress / llvm.returnaddress is supported");
+      return DAG.getConstant(0, DL, MVT::i32);
+    }
+    MachineFunction &MF = DAG.getMachineFunction();
+    if (Op.getOpcode() == ISD::FRAMEADDR) {
+      MF.getFrameInfo().setFrameAddressIsTaken(true);
+      return DAG.getCopyFromReg(DAG.getEntryNode(), DL, TRaX::R3, MVT::i32);
+    }
+    MF.getFrameInfo().setReturnAddressIsTaken(true);
+    Register VReg = MF.addLiveIn(TRaX::R1, &TRaX::GPRRegClass);
+    return DAG.getCopyFromReg(DAG.getEntryNode(), DL, VReg, MVT::i32);
+  }
   default:
     llvm_unreachable("unexpected operation to lower");
   }

@@ -162,6 +162,12 @@ def PseudoBR : TRaXPseudo<(outs), (ins brtarget:$target), [(br bb:$target)]>;
 let isBranch = 1, isTerminator = 1, isBarrier = 1, isIndirectBranch = 1 in
 def PseudoBRIND : TRaXPseudo<(outs), (ins GPR:$rs1), [(brind GPR:$rs1)]>;
 
+// llvm.trap: the all-zero word, which is always an illegal instruction, so the run
+// stops with a fault report at this address (docs/isa.md "Instruction encoding").
+let isTerminator = 1, isBarrier = 1, hasSideEffects = 1 in
+def PseudoTRAP : TRaXPseudo<(outs), (ins), [(trap)]>;
+def : Pat<(debugtrap), (PseudoTRAP)>;
+
 // TRaX has no conditional move: selects become a branch diamond after ISel
 // (TRaXTargetLowering::EmitInstrWithCustomInserter).
 let usesCustomInserter = 1 in
