@@ -6,3 +6,16 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/cmake/TRaXConfigVersion.cma
 install(FILES ${CMAKE_BINARY_DIR}/cmake/TRaXConfig.cmake
   ${CMAKE_BINARY_DIR}/cmake/TRaXConfigVersion.cmake TRaXFunctions.cmake
   DESTINATION lib/cmake/TRaX)
+
+# The whole toolchain for `cmake --install`: trax-cc and the runtime install themselves; the
+# other components' tools and the backend library are installed from here (their
+# directories define no install rules), so that an installed trax-cc finds
+# <prefix>/lib/libTRaX.so and <prefix>/bin/trax-ld next to it.
+foreach(tool trax-sim trax-ld trax-as trax-objdump trax-llc)
+  if(TARGET ${tool})
+    install(TARGETS ${tool} RUNTIME DESTINATION bin)
+  endif()
+endforeach()
+if(TARGET TRaX)
+  install(TARGETS TRaX LIBRARY DESTINATION lib)
+endif()
