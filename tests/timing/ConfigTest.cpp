@@ -108,6 +108,39 @@ TEST(TimingConfig, ErrorsNameFileLineAndProblem) {
   expectError("DRAM 4 8 100 1 1 1 1 1\n", "DRAM row size must be a power of two");
 }
 
+TEST(TimingConfig, ShippedDefaultFileIsTheBuiltInDefault) {
+  const TimingConfig file = loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) +
+                                                 "/configs/default.config");
+  const TimingConfig builtIn;
+  for (unsigned u = 0; u < NumUnits; ++u) {
+    EXPECT_EQ(file.units[u].latency, builtIn.units[u].latency) << u;
+    EXPECT_EQ(file.units[u].count, builtIn.units[u].count) << u;
+  }
+  for (auto [a, b] : {std::pair{&file.l1, &builtIn.l1}, std::pair{&file.l2, &builtIn.l2}}) {
+    EXPECT_EQ(a->latency, b->latency);
+    EXPECT_EQ(a->capacityWords, b->capacityWords);
+    EXPECT_EQ(a->banks, b->banks);
+    EXPECT_EQ(a->log2LineWords, b->log2LineWords);
+  }
+  EXPECT_EQ(file.dram.flat, builtIn.dram.flat);
+  EXPECT_EQ(file.dram.flatLatency, builtIn.dram.flatLatency);
+  EXPECT_EQ(file.dram.channels, builtIn.dram.channels);
+  EXPECT_EQ(file.dram.banksPerChannel, builtIn.dram.banksPerChannel);
+  EXPECT_EQ(file.dram.rowBytes, builtIn.dram.rowBytes);
+  EXPECT_DOUBLE_EQ(file.dram.tCasNs, builtIn.dram.tCasNs);
+  EXPECT_DOUBLE_EQ(file.dram.channelGBps, builtIn.dram.channelGBps);
+  EXPECT_DOUBLE_EQ(file.dram.controllerNs, builtIn.dram.controllerNs);
+  EXPECT_EQ(file.icache.count, builtIn.icache.count);
+  EXPECT_EQ(file.icache.banks, builtIn.icache.banks);
+  EXPECT_EQ(file.icache.fetchesPerBank, builtIn.icache.fetchesPerBank);
+  EXPECT_EQ(file.atomicLatency, builtIn.atomicLatency);
+  EXPECT_EQ(file.barrierLatency, builtIn.barrierLatency);
+  EXPECT_DOUBLE_EQ(file.clockGHz, builtIn.clockGHz);
+  EXPECT_NO_THROW(loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) + "/configs/course.config"));
+  EXPECT_TRUE(loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) + "/configs/flat-memory.config")
+                  .dram.flat);
+}
+
 TEST(TimingConfig, MissingFile) {
   EXPECT_THROW(loadTimingConfigFile("/nonexistent/trax.config"), TimingConfigError);
 }
