@@ -15,8 +15,8 @@ struct Spec {
   char conversion = 0;
 };
 
-// Builds a C format for one conversion; snprintf does the digit work, so the output is
-// exactly C's (glibc's) for the same value.
+// Builds a C format for one conversion; snprintf does the digit work, so the
+// output is exactly C's (glibc's) for the same value.
 std::string cFormat(const Spec &spec, const char *length, char conversion) {
   std::string f = "%" + spec.flags;
   if (spec.width >= 0)
@@ -61,9 +61,12 @@ std::string formatPrint(std::string_view format, const WordReader &words,
       continue;
     }
     size_t start = i++;
-    auto where = [&] { return " in conversion at offset " + std::to_string(start); };
+    auto where = [&] {
+      return " in conversion at offset " + std::to_string(start);
+    };
     Spec spec;
-    while (i < format.size() && std::string_view("-+ #0").find(format[i]) != std::string_view::npos)
+    while (i < format.size() &&
+           std::string_view("-+ #0").find(format[i]) != std::string_view::npos)
       spec.flags += format[i++];
     auto number = [&](int &field, bool allowStar) {
       if (allowStar && i < format.size() && format[i] == '*') {
@@ -77,7 +80,8 @@ std::string formatPrint(std::string_view format, const WordReader &words,
       while (i < format.size() && format[i] >= '0' && format[i] <= '9') {
         v = v * 10 + (format[i++] - '0');
         if (v > MaxWidth)
-          throw FormatError("width or precision above " + std::to_string(MaxWidth) + where());
+          throw FormatError("width or precision above " +
+                            std::to_string(MaxWidth) + where());
       }
       field = static_cast<int>(v);
       return true;
@@ -85,7 +89,8 @@ std::string formatPrint(std::string_view format, const WordReader &words,
     number(spec.width, true);
     if (spec.width < -MaxWidth || spec.width > MaxWidth)
       throw FormatError("width above " + std::to_string(MaxWidth) + where());
-    if (spec.width < 0 && spec.width != -1) { // C: a negative `*` width means left-justify
+    if (spec.width < 0 &&
+        spec.width != -1) { // C: a negative `*` width means left-justify
       spec.flags += '-';
       spec.width = -spec.width;
     }
@@ -94,11 +99,13 @@ std::string formatPrint(std::string_view format, const WordReader &words,
       spec.precision = 0;
       number(spec.precision, true);
       if (spec.precision > MaxWidth)
-        throw FormatError("precision above " + std::to_string(MaxWidth) + where());
+        throw FormatError("precision above " + std::to_string(MaxWidth) +
+                          where());
       if (spec.precision < 0) // C: a negative `*` precision is as if omitted
         spec.precision = -1;
     }
-    while (i < format.size() && std::string_view("hlztj").find(format[i]) != std::string_view::npos)
+    while (i < format.size() &&
+           std::string_view("hlztj").find(format[i]) != std::string_view::npos)
       ++i;
     if (i >= format.size())
       throw FormatError("format ends inside a conversion" + where());
@@ -109,13 +116,15 @@ std::string formatPrint(std::string_view format, const WordReader &words,
       break;
     case 'd':
     case 'i':
-      out += cPrint(cFormat(spec, "", 'd'), static_cast<int32_t>(words(next++)));
+      out +=
+          cPrint(cFormat(spec, "", 'd'), static_cast<int32_t>(words(next++)));
       break;
     case 'u':
     case 'x':
     case 'X':
     case 'o':
-      out += cPrint(cFormat(spec, "", spec.conversion), static_cast<unsigned>(words(next++)));
+      out += cPrint(cFormat(spec, "", spec.conversion),
+                    static_cast<unsigned>(words(next++)));
       break;
     case 'c': {
       char ch = static_cast<char>(words(next++) & 0xff);
@@ -134,7 +143,9 @@ std::string formatPrint(std::string_view format, const WordReader &words,
       hex.flags.clear();
       hex.width = -1;
       hex.precision = 8;
-      out += pad("0x" + cPrint(cFormat(hex, "", 'x'), static_cast<unsigned>(words(next++))), spec);
+      out += pad("0x" + cPrint(cFormat(hex, "", 'x'),
+                               static_cast<unsigned>(words(next++))),
+                 spec);
       break;
     }
     case 'f':
@@ -150,13 +161,16 @@ std::string formatPrint(std::string_view format, const WordReader &words,
       break;
     }
     default:
-      throw FormatError(std::string("unknown conversion '%") + spec.conversion + "'" + where());
+      throw FormatError(std::string("unknown conversion '%") + spec.conversion +
+                        "'" + where());
     }
   }
   return out;
 }
 
-std::string formatPrintInt(int32_t value) { return std::to_string(value) + "\n"; }
+std::string formatPrintInt(int32_t value) {
+  return std::to_string(value) + "\n";
+}
 
 std::string formatPrintFloat(float value) {
   if (std::isnan(value))

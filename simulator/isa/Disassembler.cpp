@@ -12,7 +12,9 @@ std::string disassemble(const Fields &f) {
     out += ' ';
   // Substitutes each operand token of the table's operands column.
   for (size_t k = 0; k < ops.size();) {
-    auto starts = [&](std::string_view tok) { return ops.substr(k, tok.size()) == tok; };
+    auto starts = [&](std::string_view tok) {
+      return ops.substr(k, tok.size()) == tok;
+    };
     if (starts("rd")) {
       out += registerName(f.rd);
       k += 2;

@@ -7,14 +7,15 @@ namespace trax::isa {
 namespace {
 
 constexpr bool mentions(std::string_view operands, std::string_view token) {
-  // Tokens are separated by ", " "(" ")"; "rs1" must not match inside "rs12" (no such token).
+  // Tokens are separated by ", " "(" ")"; "rs1" must not match inside "rs12"
+  // (no such token).
   for (size_t pos = operands.find(token); pos != std::string_view::npos;
        pos = operands.find(token, pos + 1)) {
     size_t end = pos + token.size();
-    bool leftOk = pos == 0 || operands[pos - 1] == ' ' || operands[pos - 1] == '(' ||
-                  operands[pos - 1] == ',';
-    bool rightOk = end == operands.size() || operands[end] == ',' || operands[end] == '(' ||
-                   operands[end] == ')';
+    bool leftOk = pos == 0 || operands[pos - 1] == ' ' ||
+                  operands[pos - 1] == '(' || operands[pos - 1] == ',';
+    bool rightOk = end == operands.size() || operands[end] == ',' ||
+                   operands[end] == '(' || operands[end] == ')';
     if (leftOk && rightOk)
       return true;
   }
@@ -37,9 +38,11 @@ constexpr uint8_t fieldsOf(std::string_view operands) {
 }
 
 constexpr std::array<InsnInfo, NumOps> Table = {{
-#define TRAX_INSN(ENUM, MNEMONIC, FORMAT, OPCODE, FUNCT, UNIT, LATENCY, FEATURE, FLAGS, OPERANDS) \
-  {Op::ENUM,        MNEMONIC,      Format::FORMAT,      OPCODE, FUNCT, Unit::UNIT, LATENCY,         \
-   Feature::FEATURE, (FLAGS),      OPERANDS,            fieldsOf(OPERANDS)},
+#define TRAX_INSN(ENUM, MNEMONIC, FORMAT, OPCODE, FUNCT, UNIT, LATENCY,        \
+                  FEATURE, FLAGS, OPERANDS)                                    \
+  {Op::ENUM, MNEMONIC,   Format::FORMAT,    OPCODE,                            \
+   FUNCT,    Unit::UNIT, LATENCY,           Feature::FEATURE,                  \
+   (FLAGS),  OPERANDS,   fieldsOf(OPERANDS)},
 #include "trax/Instructions.inc"
 #undef TRAX_INSN
 }};
@@ -69,9 +72,9 @@ const DecodeTables &tables() {
 const InsnInfo &info(Op op) { return Table[static_cast<unsigned>(op)]; }
 
 const char *unitName(Unit unit) {
-  static const char *const names[] = {"INTADD", "INTMUL", "BITWISE", "FPADD", "FPMUL",
-                                      "FPMIN",  "FPCMP",  "FPINV",   "CONV",  "BLT",
-                                      "DEBUG",  "LOCAL",  "GLOBAL",  "ATOMIC"};
+  static const char *const names[] = {
+      "INTADD", "INTMUL", "BITWISE", "FPADD", "FPMUL", "FPMIN",  "FPCMP",
+      "FPINV",  "CONV",   "BLT",     "DEBUG", "LOCAL", "GLOBAL", "ATOMIC"};
   return names[static_cast<unsigned>(unit)];
 }
 
@@ -189,16 +192,18 @@ std::optional<Fields> decode(uint32_t word) {
 uint32_t encode(const Fields &f) {
   const InsnInfo &i = info(f.op);
   if (f.rd > 63 || f.rs1 > 63 || f.rs2 > 63 || f.rs3 > 63)
-    throw std::invalid_argument(std::string(i.mnemonic) + ": register number above 63");
+    throw std::invalid_argument(std::string(i.mnemonic) +
+                                ": register number above 63");
   bool hasImm = i.fields & FieldImm;
   if (hasImm && (f.imm < minImm(i.format) || f.imm > maxImm(i.format)))
-    throw std::invalid_argument(std::string(i.mnemonic) + ": immediate " + std::to_string(f.imm) +
-                                " out of range");
+    throw std::invalid_argument(std::string(i.mnemonic) + ": immediate " +
+                                std::to_string(f.imm) + " out of range");
   auto imm14 = [&] { return (static_cast<uint32_t>(f.imm) & 0x3fffu) << 18; };
   uint32_t w = i.opcode;
   switch (i.format) {
   case Format::R4:
-    return w | f.rd << 6 | f.rs1 << 12 | f.rs2 << 18 | static_cast<uint32_t>(f.rs3) << 24;
+    return w | f.rd << 6 | f.rs1 << 12 | f.rs2 << 18 |
+           static_cast<uint32_t>(f.rs3) << 24;
   case Format::I:
   case Format::IL:
   case Format::ISH:
@@ -240,6 +245,7 @@ const char *registerName(unsigned r) {
   return r < 64 ? names[r].c_str() : "?";
 }
 
-static_assert(NumOps < 256, "decoded instructions keep the op in a byte-sized table index");
+static_assert(NumOps < 256,
+              "decoded instructions keep the op in a byte-sized table index");
 
 } // namespace trax::isa

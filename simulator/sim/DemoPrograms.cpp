@@ -12,9 +12,9 @@ using namespace reg;
 
 ProgramBuilder mandelbrotProgram(uint32_t maxIterations) {
   ProgramBuilder b;
-  const unsigned W = s(0), H = s(1), FB = s(2), N = s(3), IW = s(4), IH = s(5), SX = s(6),
-                 OX = s(7), SY = s(8), OY = s(9), FOUR = s(10), MAXI = s(11), TWO = s(12),
-                 INVMAX = s(13);
+  const unsigned W = s(0), H = s(1), FB = s(2), N = s(3), IW = s(4), IH = s(5),
+                 SX = s(6), OX = s(7), SY = s(8), OY = s(9), FOUR = s(10),
+                 MAXI = s(11), TWO = s(12), INVMAX = s(13);
   b.i(Op::LDG, W, zero, TRAX_XRES);
   b.i(Op::LDG, H, zero, TRAX_YRES);
   b.i(Op::LDG, FB, zero, TRAX_START_FB);
@@ -29,7 +29,8 @@ ProgramBuilder mandelbrotProgram(uint32_t maxIterations) {
   b.li(MAXI, maxIterations);
   b.lf(TWO, 2.0f);
   b.lf(INVMAX, 1.0f / static_cast<float>(maxIterations));
-  auto pixel = b.newLabel(), iterate = b.newLabel(), escaped = b.newLabel(), done = b.newLabel();
+  auto pixel = b.newLabel(), iterate = b.newLabel(), escaped = b.newLabel(),
+       done = b.newLabel();
   b.bind(pixel);
   b.r(Op::GINC, t(0), zero);
   b.branch(Op::BGE, t(0), N, done);
@@ -76,14 +77,18 @@ ProgramBuilder mandelbrotProgram(uint32_t maxIterations) {
   return b;
 }
 
-NativeMandelbrot mandelbrotNative(uint32_t width, uint32_t height, uint32_t maxIterations,
-                                  uint32_t threads) {
+NativeMandelbrot mandelbrotNative(uint32_t width, uint32_t height,
+                                  uint32_t maxIterations, uint32_t threads) {
   NativeMandelbrot r;
   r.rgb.assign(size_t(width) * height * 3, 0.0f);
-  const float iw = 1.0f / static_cast<float>(width), ih = 1.0f / static_cast<float>(height);
+  const float iw = 1.0f / static_cast<float>(width),
+              ih = 1.0f / static_cast<float>(height);
   const float invMax = 1.0f / static_cast<float>(maxIterations);
-  auto li = [](float f) { return ProgramBuilder::liLength(std::bit_cast<uint32_t>(f)); };
-  // Per thread: the set-up (6 words, then the constants), and the final ginc, bge, halt.
+  auto li = [](float f) {
+    return ProgramBuilder::liLength(std::bit_cast<uint32_t>(f));
+  };
+  // Per thread: the set-up (6 words, then the constants), and the final ginc,
+  // bge, halt.
   uint64_t setup = 6 + li(3.0f) + li(-2.0f) + li(2.4f) + li(-1.2f) + li(4.0f) +
                    ProgramBuilder::liLength(maxIterations) + li(2.0f) +
                    li(1.0f / static_cast<float>(maxIterations));

@@ -6,7 +6,8 @@
 namespace trax::sim {
 namespace {
 
-// x = mant * 2^exp exactly, mant an integer below 2^24 (denormals included); x finite > 0.
+// x = mant * 2^exp exactly, mant an integer below 2^24 (denormals included); x
+// finite > 0.
 void split(uint32_t bits, uint64_t &mant, int &exp) {
   uint32_t e = (bits >> 23) & 0xff, m = bits & 0x7fffff;
   if (e == 0) {
@@ -18,14 +19,15 @@ void split(uint32_t bits, uint64_t &mant, int &exp) {
   }
 }
 
-// Is 1/sqrt(x) > mid, for x > 0 finite and mid > 0 finite (mid = M * 2^em)? Exactly:
-// 1/sqrt(x) > mid  <=>  mid^2 * x < 1.
+// Is 1/sqrt(x) > mid, for x > 0 finite and mid > 0 finite (mid = M * 2^em)?
+// Exactly: 1/sqrt(x) > mid  <=>  mid^2 * x < 1.
 bool rsqrtAbove(uint32_t xBits, uint64_t M, int em) {
   uint64_t X;
   int ex;
   split(xBits, X, ex);
-  unsigned __int128 prod = static_cast<unsigned __int128>(M) * M * X; // below 2^(26+26+24)
-  int shift = -(2 * em + ex); // compare prod with 2^shift
+  unsigned __int128 prod =
+      static_cast<unsigned __int128>(M) * M * X; // below 2^(26+26+24)
+  int shift = -(2 * em + ex);                    // compare prod with 2^shift
   if (shift < 0)
     return false; // prod >= 1 > 2^shift... prod * 2^-shift >= 2 > 1
   if (shift >= 127)
@@ -33,7 +35,8 @@ bool rsqrtAbove(uint32_t xBits, uint64_t M, int em) {
   return prod < (static_cast<unsigned __int128>(1) << shift);
 }
 
-// The midpoint between the positive normal float y and its successor, as M * 2^em.
+// The midpoint between the positive normal float y and its successor, as M *
+// 2^em.
 void midAbove(uint32_t yBits, uint64_t &M, int &em) {
   uint64_t mant;
   int e;
@@ -43,8 +46,9 @@ void midAbove(uint32_t yBits, uint64_t &M, int &em) {
 }
 
 struct Tables {
-  std::array<float, 256> rcp;   // 1 / (1 + (i + 0.5) / 256)
-  std::array<float, 256> rsqrt; // [parity][128]: 1 / sqrt(m) at the interval midpoint
+  std::array<float, 256> rcp; // 1 / (1 + (i + 0.5) / 256)
+  std::array<float, 256>
+      rsqrt; // [parity][128]: 1 / sqrt(m) at the interval midpoint
   Tables() {
     for (int i = 0; i < 256; ++i)
       rcp[i] = static_cast<float>(1.0 / (1.0 + (i + 0.5) / 256.0));
@@ -60,7 +64,8 @@ const Tables &tables() {
   return t;
 }
 
-// Normalises positive finite non-zero x to m * 2^e with m in [1, 2) (bits of m returned).
+// Normalises positive finite non-zero x to m * 2^e with m in [1, 2) (bits of m
+// returned).
 uint32_t normalise(uint32_t bits, int &e) {
   uint32_t ex = (bits >> 23) & 0xff, m = bits & 0x7fffff;
   if (ex == 0) {
@@ -75,7 +80,9 @@ uint32_t normalise(uint32_t bits, int &e) {
 
 } // namespace
 
-uint32_t fdivCorrect(uint32_t a, uint32_t b) { return canonical(asFloat(a) / asFloat(b)); }
+uint32_t fdivCorrect(uint32_t a, uint32_t b) {
+  return canonical(asFloat(a) / asFloat(b));
+}
 uint32_t frcpCorrect(uint32_t a) { return canonical(1.0f / asFloat(a)); }
 uint32_t fsqrtCorrect(uint32_t a) { return canonical(std::sqrt(asFloat(a))); }
 
@@ -87,11 +94,12 @@ uint32_t frsqrtCorrect(uint32_t a) {
     return (a & 0x80000000u) | 0x7f800000u; // rsqrt(+-0) = +-inf
   if (std::isinf(x))
     return 0;
-  // The double result is within a few double ulps; the float rounding of it can be wrong
-  // only when 1/sqrt(x) lies very close to a midpoint between floats, so check the two
-  // neighbouring midpoints exactly (no midpoint is ever hit exactly: m^2 x = 1 needs an odd
-  // 25-bit m to square into a power of two).
-  uint32_t y = std::bit_cast<uint32_t>(static_cast<float>(1.0 / std::sqrt(static_cast<double>(x))));
+  // The double result is within a few double ulps; the float rounding of it can
+  // be wrong only when 1/sqrt(x) lies very close to a midpoint between floats,
+  // so check the two neighbouring midpoints exactly (no midpoint is ever hit
+  // exactly: m^2 x = 1 needs an odd 25-bit m to square into a power of two).
+  uint32_t y = std::bit_cast<uint32_t>(
+      static_cast<float>(1.0 / std::sqrt(static_cast<double>(x))));
   uint64_t M;
   int em;
   midAbove(y, M, em);
@@ -126,9 +134,10 @@ uint32_t frcpApprox(uint32_t a) {
     return sign | 0x7f800000u;
   int e;
   uint32_t mBits = normalise(mag, e);
-  float m = asFloat(mBits);                       // [1, 2)
-  float y = tables().rcp[(mBits >> 15) & 0xff];   // seed from the top 8 fraction bits
-  y = y * (2.0f - m * y);                         // one Newton-Raphson step, binary32
+  float m = asFloat(mBits); // [1, 2)
+  float y =
+      tables().rcp[(mBits >> 15) & 0xff]; // seed from the top 8 fraction bits
+  y = y * (2.0f - m * y);                 // one Newton-Raphson step, binary32
   return sign | std::bit_cast<uint32_t>(std::ldexp(y, -e));
 }
 
@@ -142,7 +151,8 @@ uint32_t frsqrtApprox(uint32_t a) {
     return 0;
   int e;
   uint32_t mBits = normalise(a, e);
-  int parity = e & 1; // x = m * 2^e = (m * 2^parity) * 2^(e - parity), e - parity even
+  int parity =
+      e & 1; // x = m * 2^e = (m * 2^parity) * 2^(e - parity), e - parity even
   float m = asFloat(mBits) * (parity ? 2.0f : 1.0f); // [1, 4), exact
   float y = tables().rsqrt[parity * 128 + ((mBits >> 16) & 0x7f)];
   y = y * (1.5f - 0.5f * m * y * y); // one Newton-Raphson step, binary32

@@ -1,5 +1,6 @@
-// The fast interpreter: threaded code over pre-decoded records (GCC labels as values), one
-// copy of every handler plus a stack-checked copy for instructions that write sp.
+// The fast interpreter: threaded code over pre-decoded records (GCC labels as
+// values), one copy of every handler plus a stack-checked copy for instructions
+// that write sp.
 #include "trax/Format.h"
 #include "trax/sim/FloatOps.h"
 #include "trax/sim/Thread.h"
@@ -13,7 +14,8 @@ namespace {
 const void *const *handlerTable = nullptr;
 } // namespace
 
-StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, DecodedInsn *code) {
+StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget,
+                    DecodedInsn *code) {
   static const void *const handlers[2 * NumDecodedOps] = {
 #define TRAX_INSN(ENUM, ...) &&L_##ENUM,
 #include "trax/Instructions.inc"
@@ -25,7 +27,8 @@ StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, Dec
       &&L_Illegal, &&L_NoFeature, &&L_BadTarget, &&L_EndOfText,
   };
 
-  if (__builtin_expect(code == nullptr, 0)) { // linkHandlers() asks for the label addresses
+  if (__builtin_expect(code == nullptr,
+                       0)) { // linkHandlers() asks for the label addresses
     handlerTable = handlers;
     return StepResult::Next;
   }
@@ -39,12 +42,13 @@ StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, Dec
   uint64_t left = budget;
   StepResult result = StepResult::Next;
 
-#define DISPATCH()                                                                                 \
-  do {                                                                                             \
-    if (__builtin_expect(__builtin_sub_overflow(left, 1, &left), 0)) /* one sub + jb */          \
-      goto budget_used;                                                                            \
-    ++pc->count;                                                                                   \
-    goto *pc->handler;                                                                             \
+#define DISPATCH()                                                             \
+  do {                                                                         \
+    if (__builtin_expect(__builtin_sub_overflow(left, 1, &left),               \
+                         0)) /* one sub + jb */                                \
+      goto budget_used;                                                        \
+    ++pc->count;                                                               \
+    goto * pc->handler;                                                        \
   } while (0)
 #define RS1 (R[I->rs1])
 #define RS2 (R[I->rs2])
@@ -55,75 +59,80 @@ StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, Dec
 #define WRD(v) (R[I->rd] = static_cast<uint32_t>(v))
 #define WFD(f) WRD(canonical(f))
 #define PC_BYTES (ctx.textBase + 4u * static_cast<uint32_t>(pc - code))
-#define FAULT(kind, addr)                                                                          \
-  do {                                                                                             \
-    t.faultKind = (kind);                                                                          \
-    t.faultAddress = (addr);                                                                       \
-    result = StepResult::Fault;                                                                    \
-    goto out;                                                                                      \
+#define FAULT(kind, addr)                                                      \
+  do {                                                                         \
+    t.faultKind = (kind);                                                      \
+    t.faultAddress = (addr);                                                   \
+    result = StepResult::Fault;                                                \
+    goto out;                                                                  \
   } while (0)
-#define BRANCH(cond)                                                                               \
-  do {                                                                                             \
-    if (cond) {                                                                                    \
-      pc += IMM;                                                                                   \
-      DISPATCH();                                                                                  \
-    }                                                                                              \
+#define BRANCH(cond)                                                           \
+  do {                                                                         \
+    if (cond) {                                                                \
+      pc += IMM;                                                               \
+      DISPATCH();                                                              \
+    }                                                                          \
   } while (0)
-#define JAL()                                                                                      \
-  do {                                                                                             \
-    WRD(PC_BYTES + 4);                                                                             \
-    pc += IMM;                                                                                     \
-    DISPATCH();                                                                                    \
+#define JAL()                                                                  \
+  do {                                                                         \
+    WRD(PC_BYTES + 4);                                                         \
+    pc += IMM;                                                                 \
+    DISPATCH();                                                                \
   } while (0)
-#define JALR(target)                                                                               \
-  do {                                                                                             \
-    uint32_t target_ = (target), offset_ = target_ - ctx.textBase;                                 \
-    if (__builtin_expect(offset_ >= textBytes || (offset_ & 3), 0))                                \
-      FAULT(FaultKind::JumpOutsideText, target_);                                                  \
-    WRD(PC_BYTES + 4);                                                                             \
-    pc = code + (offset_ >> 2);                                                                    \
-    DISPATCH();                                                                                    \
+#define JALR(target)                                                           \
+  do {                                                                         \
+    uint32_t target_ = (target), offset_ = target_ - ctx.textBase;             \
+    if (__builtin_expect(offset_ >= textBytes || (offset_ & 3), 0))            \
+      FAULT(FaultKind::JumpOutsideText, target_);                              \
+    WRD(PC_BYTES + 4);                                                         \
+    pc = code + (offset_ >> 2);                                                \
+    DISPATCH();                                                                \
   } while (0)
-#define HALT()                                                                                     \
-  do {                                                                                             \
-    result = StepResult::Halt;                                                                     \
-    goto out;                                                                                      \
+#define HALT()                                                                 \
+  do {                                                                         \
+    result = StepResult::Halt;                                                 \
+    goto out;                                                                  \
   } while (0)
-#define SYNC(body)                                                                                 \
-  do {                                                                                             \
-    result = StepResult::Sync;                                                                     \
-    goto out;                                                                                      \
+#define SYNC(body)                                                             \
+  do {                                                                         \
+    result = StepResult::Sync;                                                 \
+    goto out;                                                                  \
   } while (0)
-#define LOAD_LOCAL(T, addr)                                                                        \
-  ({                                                                                               \
-    uint32_t a_ = (addr);                                                                          \
-    if (__builtin_expect(a_ - LocalStoreBase > localLimit - sizeof(T) || (a_ & (sizeof(T) - 1)), 0)) \
-      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);                                \
-    T v_;                                                                                          \
-    std::memcpy(&v_, L + a_, sizeof(T));                                                           \
-    v_;                                                                                            \
+#define LOAD_LOCAL(T, addr)                                                    \
+  ({                                                                           \
+    uint32_t a_ = (addr);                                                      \
+    if (__builtin_expect(a_ - LocalStoreBase > localLimit - sizeof(T) ||       \
+                             (a_ & (sizeof(T) - 1)),                           \
+                         0))                                                   \
+      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);            \
+    T v_;                                                                      \
+    std::memcpy(&v_, L + a_, sizeof(T));                                       \
+    v_;                                                                        \
   })
-#define STORE_LOCAL(T, addr, value)                                                                \
-  do {                                                                                             \
-    uint32_t a_ = (addr);                                                                          \
-    if (__builtin_expect(a_ - LocalStoreBase > localLimit - sizeof(T) || (a_ & (sizeof(T) - 1)), 0)) \
-      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);                                \
-    T v_ = (value);                                                                                \
-    std::memcpy(L + a_, &v_, sizeof(T));                                                           \
+#define STORE_LOCAL(T, addr, value)                                            \
+  do {                                                                         \
+    uint32_t a_ = (addr);                                                      \
+    if (__builtin_expect(a_ - LocalStoreBase > localLimit - sizeof(T) ||       \
+                             (a_ & (sizeof(T) - 1)),                           \
+                         0))                                                   \
+      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);            \
+    T v_ = (value);                                                            \
+    std::memcpy(L + a_, &v_, sizeof(T));                                       \
   } while (0)
-#define LOAD_GLOBAL(addr)                                                                          \
-  ({                                                                                               \
-    uint32_t a_ = (addr);                                                                          \
-    if (__builtin_expect(a_ >= globalWords, 0))                                                    \
-      FAULT(FaultKind::GlobalOutOfRange, a_);                                                      \
-    std::atomic_ref<uint32_t>(G[a_]).load(std::memory_order_relaxed);                              \
+#define LOAD_GLOBAL(addr)                                                      \
+  ({                                                                           \
+    uint32_t a_ = (addr);                                                      \
+    if (__builtin_expect(a_ >= globalWords, 0))                                \
+      FAULT(FaultKind::GlobalOutOfRange, a_);                                  \
+    std::atomic_ref<uint32_t>(G[a_]).load(std::memory_order_relaxed);          \
   })
-#define STORE_GLOBAL(addr, value)                                                                  \
-  do {                                                                                             \
-    uint32_t a_ = (addr);                                                                          \
-    if (__builtin_expect(a_ >= globalWords, 0))                                                    \
-      FAULT(FaultKind::GlobalOutOfRange, a_);                                                      \
-    std::atomic_ref<uint32_t>(G[a_]).store((value), std::memory_order_relaxed);                    \
+#define STORE_GLOBAL(addr, value)                                              \
+  do {                                                                         \
+    uint32_t a_ = (addr);                                                      \
+    if (__builtin_expect(a_ >= globalWords, 0))                                \
+      FAULT(FaultKind::GlobalOutOfRange, a_);                                  \
+    std::atomic_ref<uint32_t>(G[a_]).store((value),                            \
+                                           std::memory_order_relaxed);         \
   } while (0)
 #define THREAD_ID (t.id)
 #define CORE_ID (t.core)
@@ -132,30 +141,30 @@ StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget, Dec
 #define CLOCK() static_cast<uint32_t>(t.executed + (budget - left) - 1)
 #define PRINT_INT(v) (t.output += formatPrintInt(static_cast<int32_t>(v)))
 #define PRINT_FLOAT(v) (t.output += formatPrintFloat(asFloat(v)))
-#define PRINT(fmt, args)                                                                           \
-  do {                                                                                             \
-    if (!executePrint(t, ctx, (fmt), (args))) {                                                    \
-      result = StepResult::Fault;                                                                  \
-      goto out;                                                                                    \
-    }                                                                                              \
+#define PRINT(fmt, args)                                                       \
+  do {                                                                         \
+    if (!executePrint(t, ctx, (fmt), (args))) {                                \
+      result = StepResult::Fault;                                              \
+      goto out;                                                                \
+    }                                                                          \
   } while (0)
 
   DISPATCH();
 
-#define TRAX_EXEC(ENUM, BODY)                                                                      \
-  L_##ENUM : {                                                                                     \
-    const DecodedInsn *I = pc;                                                                     \
-    BODY                                                                                           \
-  }                                                                                                \
-  ++pc;                                                                                            \
-  DISPATCH();                                                                                      \
-  S_##ENUM : {                                                                                     \
-    const DecodedInsn *I = pc;                                                                     \
-    BODY                                                                                           \
-  }                                                                                                \
-  if (R[2] < ctx.dataEnd || R[2] > ctx.localStoreSize)                                             \
-    FAULT(FaultKind::StackOverflow, R[2]);                                                         \
-  ++pc;                                                                                            \
+#define TRAX_EXEC(ENUM, BODY)                                                  \
+  L_##ENUM : {                                                                 \
+    const DecodedInsn *I = pc;                                                 \
+    BODY                                                                       \
+  }                                                                            \
+  ++pc;                                                                        \
+  DISPATCH();                                                                  \
+  S_##ENUM : {                                                                 \
+    const DecodedInsn *I = pc;                                                 \
+    BODY                                                                       \
+  }                                                                            \
+  if (R[2] < ctx.dataEnd || R[2] > ctx.localStoreSize)                         \
+    FAULT(FaultKind::StackOverflow, R[2]);                                     \
+  ++pc;                                                                        \
   DISPATCH();
 #include "trax/sim/Semantics.def"
 #undef TRAX_EXEC

@@ -18,10 +18,11 @@ struct Machine::Mapping {
   void *base = nullptr;
   size_t bytes = 0;
   explicit Mapping(size_t n) : bytes(n) {
-    base = mmap(nullptr, n, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE,
-                -1, 0);
+    base = mmap(nullptr, n, PROT_READ | PROT_WRITE,
+                MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
     if (base == MAP_FAILED)
-      throw ConfigError("cannot map " + std::to_string(n) + " bytes of simulated memory");
+      throw ConfigError("cannot map " + std::to_string(n) +
+                        " bytes of simulated memory");
   }
   ~Mapping() { munmap(base, bytes); }
 };
@@ -32,6 +33,15 @@ std::string hex8(uint32_t v) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "0x%08x", v);
   return buf;
+}
+
+// A deadlock report names where every thread stands (trax-sim groups them by place).
+FaultReport withThreadPlaces(const std::vector<ThreadState> &threads, uint32_t textBase,
+                             FaultReport r) {
+  r.threadPlaces.reserve(threads.size());
+  for (const ThreadState &t : threads)
+    r.threadPlaces.push_back({t.id, textBase + 4 * t.pc, t.status});
+  return r;
 }
 
 } // namespace
@@ -78,7 +88,8 @@ std::vector<DecodedInsn> decodeProgram(const Program &program, bool fma) {
   return code;
 }
 
-void addFrameBuffer(MemoryImage &image, uint32_t width, uint32_t height, uint32_t numTms) {
+void addFrameBuffer(MemoryImage &image, uint32_t width, uint32_t height, uint32_t numTms,
+                    uint64_t globalWords) {
   image.setSlot(TRAX_XRES, width);
   image.setSlotFloat(TRAX_INV_XRES, 1.0f / static_cast<float>(width));
   image.setSlotFloat(TRAX_F_XRES, static_cast<float>(width));
@@ -88,20 +99,28 @@ void addFrameBuffer(MemoryImage &image, uint32_t width, uint32_t height, uint32_
   image.setSlot(TRAX_NUM_TMS, numTms);
   uint64_t words = uint64_t(width) * height * 3;
   if (words > 0x40000000ull)
+    throw ConfigError("frame buffer of " + std::to_string(width) + " x " +
+                      std::to_string(height) + " is too large");
+  if (image.size() + words > globalWords)
     throw ConfigError("frame buffer of " + std::to_string(width) + " x " + std::to_string(height) +
-                      " is too large");
-  image.setSlot(TRAX_START_FB, image.allocate("frame buffer", static_cast<uint32_t>(words)));
+                      " (" + std::to_string(words) + " words) does not fit global memory of " +
+                      std::to_string(globalWords) + " words (--mem-size)");
+  image.setSlot(TRAX_START_FB,
+                image.allocate("frame buffer", static_cast<uint32_t>(words)));
 }
 
 void finishImage(MemoryImage &image, uint64_t globalWords) {
-  // The scene loader sets both itself (its free-memory queue words follow END_MEMORY).
+  // The scene loader sets both itself (its free-memory queue words follow
+  // END_MEMORY).
   if (image.slot(TRAX_END_MEMORY) != 0)
     return;
   image.setSlot(TRAX_END_MEMORY, image.size());
-  image.setSlot(TRAX_MEM_SIZE, static_cast<uint32_t>(std::min<uint64_t>(globalWords, 0xffffffffu)));
+  image.setSlot(TRAX_MEM_SIZE, static_cast<uint32_t>(std::min<uint64_t>(
+                                   globalWords, 0xffffffffu)));
 }
 
-Machine::Machine(const Program &program, const ChipConfig &config, const MemoryImage &image)
+Machine::Machine(const Program &program, const ChipConfig &config,
+                 const MemoryImage &image)
     : program_(program), config_(config) {
   const ChipConfig &c = config_;
   if (c.tms == 0 || c.tps == 0)
@@ -112,18 +131,24 @@ Machine::Machine(const Program &program, const ChipConfig &config, const MemoryI
     throw ConfigError("--num-l2s must be between 1 and --tms");
   if (c.numGlobals == 0 || c.numGlobals > 65536)
     throw ConfigError("--num-globals must be between 1 and 65536");
-  if (c.localStoreSize % 16 || c.localStoreSize < 1024 || c.localStoreSize > (1u << 30))
-    throw ConfigError("--local-store-size must be a multiple of 16 between 1024 and 2^30 bytes");
+  if (c.localStoreSize % 16 || c.localStoreSize < 1024 ||
+      c.localStoreSize > (1u << 30))
+    throw ConfigError("--local-store-size must be a multiple of 16 between "
+                      "1024 and 2^30 bytes");
   if (uint64_t(c.tms) * c.tps * c.localStoreSize > (uint64_t(64) << 30))
-    throw ConfigError("the local stores of all threads would exceed 64 GiB (--tms x --tps x "
-                      "--local-store-size)");
+    throw ConfigError(
+        "the local stores of all threads would exceed 64 GiB (--tms x --tps x "
+        "--local-store-size)");
   if (program.dataEnd + 64 > c.localStoreSize)
-    throw ConfigError(program.name + ": the program's data (up to local address " +
-                      std::to_string(program.dataEnd) + ") leaves no stack in a local store of " +
-                      std::to_string(c.localStoreSize) + " bytes (--local-store-size)");
+    throw ConfigError(
+        program.name + ": the program's data (up to local address " +
+        std::to_string(program.dataEnd) +
+        ") leaves no stack in a local store of " +
+        std::to_string(c.localStoreSize) + " bytes (--local-store-size)");
   if ((program.flags & EF_TRAX_FMA) && !c.fma)
-    throw ConfigError(program.name +
-                      ": the program uses fused multiply-add (e_flags fma); run with --fma");
+    throw ConfigError(
+        program.name +
+        ": the program uses fused multiply-add (e_flags fma); run with --fma");
   if (c.globalWords < image.size() || c.globalWords > (1ull << 32))
     throw ConfigError("global memory of " + std::to_string(c.globalWords) +
                       " words cannot hold the " + std::to_string(image.size()) +
@@ -146,12 +171,13 @@ Machine::Machine(const Program &program, const ChipConfig &config, const MemoryI
     t.core = id / c.tps;
     t.l2 = t.core / tmsPerL2;
     t.randState = seedRandom(c.seed, id);
-    t.local = static_cast<uint8_t *>(localStores_->base) + size_t(id) * c.localStoreSize;
+    t.local = static_cast<uint8_t *>(localStores_->base) +
+              size_t(id) * c.localStoreSize;
     for (const DataSegment &d : program.data) {
       if (uint64_t(d.vaddr) + d.memSize > c.localStoreSize)
-        throw ConfigError(program.name + ": data segment at local address " + hex8(d.vaddr) +
-                          " does not fit a local store of " + std::to_string(c.localStoreSize) +
-                          " bytes");
+        throw ConfigError(program.name + ": data segment at local address " +
+                          hex8(d.vaddr) + " does not fit a local store of " +
+                          std::to_string(c.localStoreSize) + " bytes");
       std::memcpy(t.local + d.vaddr, d.bytes.data(), d.bytes.size());
     }
     t.regs[2] = c.localStoreSize;
@@ -171,11 +197,12 @@ Machine::Machine(const Program &program, const ChipConfig &config, const MemoryI
 Machine::~Machine() = default;
 
 uint32_t Machine::readGlobal(uint32_t address) const {
-  return std::atomic_ref<uint32_t>(ctx_.globalMemory[address]).load(std::memory_order_relaxed);
+  return std::atomic_ref<uint32_t>(ctx_.globalMemory[address])
+      .load(std::memory_order_relaxed);
 }
 
-FaultReport Machine::report(const ThreadState &t, FaultKind kind, uint32_t address,
-                            const std::string &detail) const {
+FaultReport Machine::report(const ThreadState &t, FaultKind kind,
+                            uint32_t address, const std::string &detail) const {
   FaultReport r;
   r.kind = kind;
   r.thread = t.id;
@@ -187,9 +214,9 @@ FaultReport Machine::report(const ThreadState &t, FaultKind kind, uint32_t addre
     r.instruction = isa::disassemble(program_.text[t.pc]);
   else
     r.instruction = "(past the end of .text)";
-  std::string where = "thread " + std::to_string(t.id) + " (TM " + std::to_string(r.core) +
-                      ", TP " + std::to_string(r.tp) + ") at pc " + hex8(r.pc) + " `" +
-                      r.instruction + "`";
+  std::string where = "thread " + std::to_string(t.id) + " (TM " +
+                      std::to_string(r.core) + ", TP " + std::to_string(r.tp) +
+                      ") at pc " + hex8(r.pc) + " `" + r.instruction + "`";
   std::string what = faultKindName(kind);
   switch (kind) {
   case FaultKind::LocalOutOfRange:
@@ -202,17 +229,20 @@ FaultReport Machine::report(const ThreadState &t, FaultKind kind, uint32_t addre
             std::to_string(config_.globalWords) + " words)";
     break;
   case FaultKind::StackOverflow:
-    what += ": sp = " + hex8(address) + " left [" + hex8(program_.dataEnd) + ", " +
-            hex8(config_.localStoreSize) + "] (the data ends at " + hex8(program_.dataEnd) +
-            "; raise --local-store-size?)";
+    what += ": sp = " + hex8(address) + " left [" + hex8(program_.dataEnd) +
+            ", " + hex8(config_.localStoreSize) + "] (the data ends at " +
+            hex8(program_.dataEnd) + "; raise --local-store-size?)";
     break;
   case FaultKind::JumpOutsideText:
-    what += ": target " + hex8(address) + " (.text is [" + hex8(program_.textBase) + ", " +
-            hex8(program_.textBase + 4 * static_cast<uint32_t>(program_.text.size())) + "))";
+    what += ": target " + hex8(address) + " (.text is [" +
+            hex8(program_.textBase) + ", " +
+            hex8(program_.textBase +
+                 4 * static_cast<uint32_t>(program_.text.size())) +
+            "))";
     break;
   case FaultKind::IllegalInstruction:
-    what += ": word " +
-            (t.pc < program_.text.size() ? hex8(program_.text[t.pc]) : std::string("?"));
+    what += ": word " + (t.pc < program_.text.size() ? hex8(program_.text[t.pc])
+                                                     : std::string("?"));
     break;
   case FaultKind::BadGlobalRegister:
     what += ": " + std::to_string(address) + " (--num-globals is " +
@@ -232,7 +262,8 @@ FaultReport Machine::report(const ThreadState &t, FaultKind kind, uint32_t addre
   return r;
 }
 
-// Serial part of a round, in thread-id order: sync operations, barrier release, deadlock.
+// Serial part of a round, in thread-id order: sync operations, barrier release,
+// deadlock.
 std::optional<FaultReport> Machine::resolveRound() {
   std::optional<FaultReport> fault;
   for (ThreadState &t : threads_) {
@@ -267,7 +298,8 @@ std::optional<FaultReport> Machine::resolveRound() {
           fault = report(t, FaultKind::SemaphoreNotHeld, k, "");
         break;
       }
-      if (!s.waiters.empty()) { // hand it over directly, first come first served
+      if (!s.waiters
+               .empty()) { // hand it over directly, first come first served
         ThreadState &w = threads_[s.waiters.front()];
         s.waiters.erase(s.waiters.begin());
         ++w.pc;
@@ -306,11 +338,14 @@ std::optional<FaultReport> Machine::resolveRound() {
   }
   if (runnable == 0 && halted != threads_.size()) {
     for (const ThreadState &t : threads_)
-      if (t.status == ThreadStatus::BarrierWait || t.status == ThreadStatus::SemaphoreWait)
-        return report(t, FaultKind::Deadlock, 0,
-                      std::to_string(atBarrier) + " threads wait at a barrier, " +
+      if (t.status == ThreadStatus::BarrierWait ||
+          t.status == ThreadStatus::SemaphoreWait)
+        return withThreadPlaces(threads_, program_.textBase, report(t, FaultKind::Deadlock, 0,
+                      std::to_string(atBarrier) +
+                          " threads wait at a barrier, " +
                           std::to_string(semWait) + " wait for a semaphore, " +
-                          std::to_string(halted) + " have halted (a barrier needs every thread)");
+                          std::to_string(halted) +
+                          " have halted (a barrier needs every thread)"));
   }
   return std::nullopt;
 }
@@ -319,17 +354,20 @@ RunResult Machine::run(const OutputSink &sink) {
   auto start = std::chrono::steady_clock::now();
   RunResult result;
   const uint32_t n = numThreads();
-  unsigned workers = config_.hostThreads ? config_.hostThreads
-                                         : std::max(1u, std::thread::hardware_concurrency());
+  unsigned workers = config_.hostThreads
+                         ? config_.hostThreads
+                         : std::max(1u, std::thread::hardware_concurrency());
   workers = std::min<unsigned>(workers, n);
-  std::vector<std::vector<DecodedInsn>> codes(workers, code_); // counts start at 0
+  std::vector<std::vector<DecodedInsn>> codes(workers,
+                                              code_); // counts start at 0
   std::vector<uint32_t> runnable;
   runnable.reserve(n);
   std::atomic<uint32_t> next{0};
   bool stop = false;
 
   auto runThread = [&](ThreadState &t, DecodedInsn *cnt) {
-    uint64_t budget = std::min(config_.quantum, config_.maxInstructions - t.executed);
+    uint64_t budget =
+        std::min(config_.quantum, config_.maxInstructions - t.executed);
     StepResult r = budget ? runSlice(t, ctx_, budget, cnt) : StepResult::Next;
     switch (r) {
     case StepResult::Next:
@@ -337,7 +375,8 @@ RunResult Machine::run(const OutputSink &sink) {
         t.status = ThreadStatus::Faulted;
         t.faultKind = FaultKind::InstructionLimit;
         t.faultAddress = 0;
-        t.faultDetail = "the thread executed " + std::to_string(t.executed) + " instructions";
+        t.faultDetail = "the thread executed " + std::to_string(t.executed) +
+                        " instructions";
       }
       break;
     case StepResult::Sync:
@@ -426,7 +465,9 @@ RunResult Machine::run(const OutputSink &sink) {
   s.hostThreads = workers;
   for (const ThreadState &t : threads_)
     s.halted += t.status == ThreadStatus::Halted;
-  s.hostSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.hostSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   return result;
 }
 

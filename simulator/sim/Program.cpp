@@ -1,5 +1,5 @@
-// ELF32 loader with validation of every offset and size before use (no LLVM needed: the
-// format is small and the checks are what matter).
+// ELF32 loader with validation of every offset and size before use (no LLVM
+// needed: the format is small and the checks are what matter).
 #include "trax/sim/Program.h"
 
 #include <algorithm>
@@ -18,11 +18,14 @@ struct Reader {
   std::span<const uint8_t> bytes;
   const std::string &name;
 
-  [[noreturn]] void fail(const std::string &what) const { throw LoadError(name + ": " + what); }
+  [[noreturn]] void fail(const std::string &what) const {
+    throw LoadError(name + ": " + what);
+  }
   void need(uint64_t offset, uint64_t size, const std::string &what) const {
     if (offset > bytes.size() || size > bytes.size() - offset)
-      fail(what + " (bytes " + std::to_string(offset) + ".." + std::to_string(offset + size) +
-           ") lies outside the file (" + std::to_string(bytes.size()) + " bytes)");
+      fail(what + " (bytes " + std::to_string(offset) + ".." +
+           std::to_string(offset + size) + ") lies outside the file (" +
+           std::to_string(bytes.size()) + " bytes)");
   }
   uint32_t u8(uint64_t o) const { return bytes[o]; }
   uint32_t u16(uint64_t o) const { return bytes[o] | bytes[o + 1] << 8; }
@@ -39,23 +42,29 @@ std::string hex(uint32_t v) {
 
 Program loadProgram(std::span<const uint8_t> image, const std::string &name) {
   Reader r{image, name};
-  if (image.size() < 4 || std::memcmp(image.data(), "\x7f"
-                                                    "ELF",
+  if (image.size() < 4 || std::memcmp(image.data(),
+                                      "\x7f"
+                                      "ELF",
                                       4) != 0)
     r.fail("not an ELF file (bad magic)");
   if (image.size() < 52)
-    r.fail("truncated ELF header (" + std::to_string(image.size()) + " bytes, need 52)");
+    r.fail("truncated ELF header (" + std::to_string(image.size()) +
+           " bytes, need 52)");
   if (r.u8(4) != 1)
-    r.fail("wrong ELF class " + std::to_string(r.u8(4)) + " (TRaX executables are ELF32)");
+    r.fail("wrong ELF class " + std::to_string(r.u8(4)) +
+           " (TRaX executables are ELF32)");
   if (r.u8(5) != 1)
-    r.fail("wrong data encoding " + std::to_string(r.u8(5)) + " (TRaX executables are little-endian)");
+    r.fail("wrong data encoding " + std::to_string(r.u8(5)) +
+           " (TRaX executables are little-endian)");
   if (r.u8(6) != 1)
     r.fail("unsupported ELF version " + std::to_string(r.u8(6)));
   uint32_t type = r.u16(16), machine = r.u16(18);
   if (machine != EM_TRAX)
-    r.fail("wrong e_machine " + hex(machine) + " (not a TRaX executable; expected 0x5452)");
+    r.fail("wrong e_machine " + hex(machine) +
+           " (not a TRaX executable; expected 0x5452)");
   if (type != 2)
-    r.fail("e_type " + std::to_string(type) + " is not ET_EXEC (link the object first)");
+    r.fail("e_type " + std::to_string(type) +
+           " is not ET_EXEC (link the object first)");
   if (r.u32(20) != 1)
     r.fail("unsupported e_version " + std::to_string(r.u32(20)));
   Program p;
@@ -66,7 +75,8 @@ Program loadProgram(std::span<const uint8_t> image, const std::string &name) {
   uint32_t ehsize = r.u16(40), phentsize = r.u16(42), phnum = r.u16(44);
   uint32_t shentsize = r.u16(46), shnum = r.u16(48), shstrndx = r.u16(50);
   if (p.flags & ~(EF_TRAX_FMA | EF_TRAX_APPROX))
-    r.fail("unknown e_flags bits " + hex(p.flags & ~(EF_TRAX_FMA | EF_TRAX_APPROX)));
+    r.fail("unknown e_flags bits " +
+           hex(p.flags & ~(EF_TRAX_FMA | EF_TRAX_APPROX)));
   if (ehsize != 52)
     r.fail("bad e_ehsize " + std::to_string(ehsize));
   if (phnum == 0)
@@ -79,20 +89,22 @@ Program loadProgram(std::span<const uint8_t> image, const std::string &name) {
   for (uint32_t k = 0; k < phnum; ++k) {
     uint64_t h = phoff + uint64_t(k) * 32;
     uint32_t ptype = r.u32(h), offset = r.u32(h + 4), vaddr = r.u32(h + 8);
-    uint32_t filesz = r.u32(h + 16), memsz = r.u32(h + 20), pflags = r.u32(h + 24);
+    uint32_t filesz = r.u32(h + 16), memsz = r.u32(h + 20),
+             pflags = r.u32(h + 24);
     if (ptype != PT_LOAD)
       continue;
     std::string what = "segment " + std::to_string(k);
     r.need(offset, filesz, what);
     if (filesz > memsz)
-      r.fail(what + ": p_filesz " + std::to_string(filesz) + " exceeds p_memsz " +
-             std::to_string(memsz));
+      r.fail(what + ": p_filesz " + std::to_string(filesz) +
+             " exceeds p_memsz " + std::to_string(memsz));
     if (pflags & PF_X) {
       if (haveText)
         r.fail(what + ": more than one executable segment");
       haveText = true;
       if (vaddr % 4 || filesz % 4)
-        r.fail(what + ": executable segment address or size is not a multiple of 4");
+        r.fail(what +
+               ": executable segment address or size is not a multiple of 4");
       if (filesz == 0)
         r.fail(what + ": empty executable segment");
       if (uint64_t(vaddr) + memsz > 0xffffffffull)
@@ -127,10 +139,11 @@ Program loadProgram(std::span<const uint8_t> image, const std::string &name) {
                hex(std::max(p.data[a].vaddr, p.data[b].vaddr)));
   uint64_t textEnd = uint64_t(p.textBase) + 4 * p.text.size();
   if (p.entry % 4 || p.entry < p.textBase || p.entry >= textEnd)
-    r.fail("entry point " + hex(p.entry) + " is not an instruction in .text [" + hex(p.textBase) +
-           ", " + hex(static_cast<uint32_t>(textEnd)) + ")");
+    r.fail("entry point " + hex(p.entry) + " is not an instruction in .text [" +
+           hex(p.textBase) + ", " + hex(static_cast<uint32_t>(textEnd)) + ")");
 
-  // Section headers are optional for running, but when present they must be sane.
+  // Section headers are optional for running, but when present they must be
+  // sane.
   if (shnum > 0) {
     if (shentsize != 40)
       r.fail("bad e_shentsize " + std::to_string(shentsize));
@@ -149,13 +162,16 @@ Program loadProgram(std::span<const uint8_t> image, const std::string &name) {
         r.need(offset, size, what);
       std::string sname;
       if (nameoff < strsize) {
-        const char *s = reinterpret_cast<const char *>(image.data()) + stroff + nameoff;
+        const char *s =
+            reinterpret_cast<const char *>(image.data()) + stroff + nameoff;
         sname.assign(s, strnlen(s, strsize - nameoff));
       }
       if (sname == ".trax.slots") {
         if (size != 8)
-          r.fail(".trax.slots has " + std::to_string(size) + " bytes, expected 8");
-        p.slotMask = uint64_t(r.u32(offset)) | uint64_t(r.u32(offset + 4)) << 32;
+          r.fail(".trax.slots has " + std::to_string(size) +
+                 " bytes, expected 8");
+        p.slotMask = uint64_t(r.u32(offset)) | uint64_t(r.u32(offset + 4))
+                                                   << 32;
       }
     }
   }
@@ -167,7 +183,8 @@ Program loadProgramFile(const std::string &path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw LoadError(path + ": cannot open file (" + std::strerror(errno) + ")");
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
   if (in.bad())
     throw LoadError(path + ": read error");
   return loadProgram(bytes, path);

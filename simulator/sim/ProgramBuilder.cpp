@@ -11,10 +11,12 @@ ProgramBuilder::Label ProgramBuilder::newLabel() {
   return {static_cast<uint32_t>(labels_.size() - 1)};
 }
 
-void ProgramBuilder::bind(Label label) { labels_.at(label.id) = static_cast<int64_t>(words_.size()); }
+void ProgramBuilder::bind(Label label) {
+  labels_.at(label.id) = static_cast<int64_t>(words_.size());
+}
 
-void ProgramBuilder::emit(isa::Op op, unsigned rd, unsigned rs1, unsigned rs2, int32_t imm,
-                          unsigned rs3) {
+void ProgramBuilder::emit(isa::Op op, unsigned rd, unsigned rs1, unsigned rs2,
+                          int32_t imm, unsigned rs3) {
   isa::Fields f;
   f.op = op;
   f.rd = static_cast<uint8_t>(rd);
@@ -27,7 +29,8 @@ void ProgramBuilder::emit(isa::Op op, unsigned rd, unsigned rs1, unsigned rs2, i
   words_.push_back(isa::encode(f));
 }
 
-void ProgramBuilder::branch(isa::Op op, unsigned rs1, unsigned rs2, Label target) {
+void ProgramBuilder::branch(isa::Op op, unsigned rs1, unsigned rs2,
+                            Label target) {
   fixups_.push_back({static_cast<uint32_t>(words_.size()), target.id});
   emit(op, 0, rs1, rs2, 0);
 }
@@ -55,7 +58,9 @@ unsigned ProgramBuilder::liLength(uint32_t value) {
   return (value & 0xfff) ? 2 : 1;
 }
 
-void ProgramBuilder::lf(unsigned rd, float value) { li(rd, std::bit_cast<uint32_t>(value)); }
+void ProgramBuilder::lf(unsigned rd, float value) {
+  li(rd, std::bit_cast<uint32_t>(value));
+}
 
 uint32_t ProgramBuilder::data(std::span<const uint8_t> bytes, uint32_t align) {
   if (bssBytes_)
@@ -110,7 +115,8 @@ std::vector<uint8_t> ProgramBuilder::elf() const {
   for (const Fixup &f : fixups_) {
     int64_t target = labels_.at(f.label);
     if (target < 0)
-      throw std::logic_error("label " + std::to_string(f.label) + " is never bound");
+      throw std::logic_error("label " + std::to_string(f.label) +
+                             " is never bound");
     isa::Fields fields = *isa::decode(text[f.index]);
     fields.imm = static_cast<int32_t>(target - f.index);
     text[f.index] = isa::encode(fields);
@@ -138,7 +144,8 @@ std::vector<uint8_t> ProgramBuilder::elf() const {
     w.u32(static_cast<uint32_t>(slotMask_));
     w.u32(static_cast<uint32_t>(slotMask_ >> 32));
   }
-  const std::string names = std::string("\0.text\0.data\0.bss\0.trax.slots\0.shstrtab\0", 41);
+  const std::string names =
+      std::string("\0.text\0.data\0.bss\0.trax.slots\0.shstrtab\0", 41);
   const uint32_t strOff = static_cast<uint32_t>(w.out.size());
   w.out.insert(w.out.end(), names.begin(), names.end());
   w.align(4);
@@ -146,26 +153,30 @@ std::vector<uint8_t> ProgramBuilder::elf() const {
   struct Section {
     uint32_t name, type, flags, addr, offset, size;
   };
-  std::vector<Section> sections = {{0, 0, 0, 0, 0, 0},
-                                   {1, 1, 6, TextBase, textOff, 4 * uint32_t(text.size())}};
+  std::vector<Section> sections = {
+      {0, 0, 0, 0, 0, 0},
+      {1, 1, 6, TextBase, textOff, 4 * uint32_t(text.size())}};
   if (!data_.empty())
     sections.push_back({7, 1, 3, DataBase, dataOff, uint32_t(data_.size())});
   if (bssBytes_)
-    sections.push_back({13, 8, 3, DataBase + uint32_t(data_.size()), dataOff + uint32_t(data_.size()),
-                        bssBytes_});
+    sections.push_back({13, 8, 3, DataBase + uint32_t(data_.size()),
+                        dataOff + uint32_t(data_.size()), bssBytes_});
   if (hasSlotMask_)
     sections.push_back({18, 1, 0, 0, slotsOff, 8});
   sections.push_back({30, 3, 0, 0, strOff, uint32_t(names.size())});
   for (const Section &s : sections) {
-    w.u32(s.name), w.u32(s.type), w.u32(s.flags), w.u32(s.addr), w.u32(s.offset), w.u32(s.size);
+    w.u32(s.name), w.u32(s.type), w.u32(s.flags), w.u32(s.addr),
+        w.u32(s.offset), w.u32(s.size);
     w.u32(0), w.u32(0), w.u32(4), w.u32(0);
   }
   // ELF header.
-  std::memcpy(w.out.data(), "\x7f"
-                            "ELF\x01\x01\x01",
+  std::memcpy(w.out.data(),
+              "\x7f"
+              "ELF\x01\x01\x01",
               7);
   auto h16 = [&](size_t at, uint32_t v) {
-    w.out[at] = static_cast<uint8_t>(v), w.out[at + 1] = static_cast<uint8_t>(v >> 8);
+    w.out[at] = static_cast<uint8_t>(v),
+    w.out[at + 1] = static_cast<uint8_t>(v >> 8);
   };
   h16(16, 2);       // ET_EXEC
   h16(18, EM_TRAX); // e_machine
@@ -180,8 +191,8 @@ std::vector<uint8_t> ProgramBuilder::elf() const {
   h16(46, 40);
   h16(48, static_cast<uint32_t>(sections.size()));
   h16(50, static_cast<uint32_t>(sections.size() - 1));
-  auto phdr = [&](size_t at, uint32_t offset, uint32_t vaddr, uint32_t filesz, uint32_t memsz,
-                  uint32_t flags) {
+  auto phdr = [&](size_t at, uint32_t offset, uint32_t vaddr, uint32_t filesz,
+                  uint32_t memsz, uint32_t flags) {
     w.put32(at, 1);
     w.put32(at + 4, offset);
     w.put32(at + 8, vaddr);
@@ -191,12 +202,16 @@ std::vector<uint8_t> ProgramBuilder::elf() const {
     w.put32(at + 24, flags);
     w.put32(at + 28, 4);
   };
-  phdr(52, textOff, TextBase, 4 * uint32_t(text.size()), 4 * uint32_t(text.size()), 5);
+  phdr(52, textOff, TextBase, 4 * uint32_t(text.size()),
+       4 * uint32_t(text.size()), 5);
   if (hasData)
-    phdr(84, dataOff, DataBase, uint32_t(data_.size()), uint32_t(data_.size()) + bssBytes_, 6);
+    phdr(84, dataOff, DataBase, uint32_t(data_.size()),
+         uint32_t(data_.size()) + bssBytes_, 6);
   return w.out;
 }
 
-Program ProgramBuilder::program(const std::string &name) const { return loadProgram(elf(), name); }
+Program ProgramBuilder::program(const std::string &name) const {
+  return loadProgram(elf(), name);
+}
 
 } // namespace trax::sim

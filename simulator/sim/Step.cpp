@@ -1,5 +1,6 @@
-// step(): one instruction at a time over the same semantics (Semantics.def) as the fast
-// interpreter; used to resolve sync operations serially and by the cycle-level model.
+// step(): one instruction at a time over the same semantics (Semantics.def) as
+// the fast interpreter; used to resolve sync operations serially and by the
+// cycle-level model.
 #include "trax/Format.h"
 #include "trax/sim/FloatOps.h"
 #include "trax/sim/Thread.h"
@@ -42,7 +43,8 @@ const char *faultKindName(FaultKind kind) {
 }
 
 uint32_t seedRandom(uint64_t seed, uint32_t threadId) {
-  // splitmix64 of (seed, thread id), so neighbouring threads get unrelated sequences.
+  // splitmix64 of (seed, thread id), so neighbouring threads get unrelated
+  // sequences.
   uint64_t z = seed * 0x9e3779b97f4a7c15ull + threadId + 1;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
@@ -51,7 +53,8 @@ uint32_t seedRandom(uint64_t seed, uint32_t threadId) {
   return s ? s : 0x6d2b79f5u;
 }
 
-FaultKind localFaultKind(uint32_t address, uint32_t size, uint32_t localStoreSize) {
+FaultKind localFaultKind(uint32_t address, uint32_t size,
+                         uint32_t localStoreSize) {
   if (address < LocalStoreBase || address > localStoreSize - size)
     return FaultKind::LocalOutOfRange;
   (void)size;
@@ -60,9 +63,10 @@ FaultKind localFaultKind(uint32_t address, uint32_t size, uint32_t localStoreSiz
 
 namespace {
 
-// Reads a NUL-terminated string from the local store; false if it leaves the store.
-bool readLocalString(const ThreadState &t, const ExecContext &ctx, uint32_t address,
-                     std::string &out, uint32_t &badAddress) {
+// Reads a NUL-terminated string from the local store; false if it leaves the
+// store.
+bool readLocalString(const ThreadState &t, const ExecContext &ctx,
+                     uint32_t address, std::string &out, uint32_t &badAddress) {
   out.clear();
   for (uint32_t a = address;; ++a) {
     if (a < LocalStoreBase || a >= ctx.localStoreSize) {
@@ -78,8 +82,8 @@ bool readLocalString(const ThreadState &t, const ExecContext &ctx, uint32_t addr
 
 } // namespace
 
-bool executePrint(ThreadState &t, const ExecContext &ctx, uint32_t formatAddress,
-                  uint32_t argsAddress) {
+bool executePrint(ThreadState &t, const ExecContext &ctx,
+                  uint32_t formatAddress, uint32_t argsAddress) {
   std::string format;
   uint32_t bad = 0;
   if (!readLocalString(t, ctx, formatAddress, format, bad)) {
@@ -144,90 +148,93 @@ StepResult step(ThreadState &t, const ExecContext &ctx, bool resolveSync) {
 #define WRD(v) (R[I->rd] = static_cast<uint32_t>(v))
 #define WFD(f) WRD(canonical(f))
 #define PC_BYTES (ctx.textBase + 4u * t.pc)
-#define FAULT(kind, addr)                                                                          \
-  do {                                                                                             \
-    t.faultKind = (kind);                                                                          \
-    t.faultAddress = (addr);                                                                       \
-    return StepResult::Fault;                                                                      \
+#define FAULT(kind, addr)                                                      \
+  do {                                                                         \
+    t.faultKind = (kind);                                                      \
+    t.faultAddress = (addr);                                                   \
+    return StepResult::Fault;                                                  \
   } while (0)
-#define BRANCH(cond)                                                                               \
-  do {                                                                                             \
-    if (cond) {                                                                                    \
-      t.pc += IMM;                                                                                 \
-      return StepResult::Next;                                                                     \
-    }                                                                                              \
+#define BRANCH(cond)                                                           \
+  do {                                                                         \
+    if (cond) {                                                                \
+      t.pc += IMM;                                                             \
+      return StepResult::Next;                                                 \
+    }                                                                          \
   } while (0)
-#define JAL()                                                                                      \
-  do {                                                                                             \
-    WRD(PC_BYTES + 4);                                                                             \
-    t.pc += IMM;                                                                                   \
-    return StepResult::Next;                                                                       \
+#define JAL()                                                                  \
+  do {                                                                         \
+    WRD(PC_BYTES + 4);                                                         \
+    t.pc += IMM;                                                               \
+    return StepResult::Next;                                                   \
   } while (0)
-#define JALR(target)                                                                               \
-  do {                                                                                             \
-    uint32_t target_ = (target), offset_ = target_ - ctx.textBase;                                 \
-    if (offset_ >= textBytes || (offset_ & 3))                                                     \
-      FAULT(FaultKind::JumpOutsideText, target_);                                                  \
-    WRD(PC_BYTES + 4);                                                                             \
-    t.pc = offset_ >> 2;                                                                           \
-    return StepResult::Next;                                                                       \
+#define JALR(target)                                                           \
+  do {                                                                         \
+    uint32_t target_ = (target), offset_ = target_ - ctx.textBase;             \
+    if (offset_ >= textBytes || (offset_ & 3))                                 \
+      FAULT(FaultKind::JumpOutsideText, target_);                              \
+    WRD(PC_BYTES + 4);                                                         \
+    t.pc = offset_ >> 2;                                                       \
+    return StepResult::Next;                                                   \
   } while (0)
 #define HALT() return StepResult::Halt
-#define SYNC(body)                                                                                 \
-  do {                                                                                             \
-    if (!resolveSync)                                                                              \
-      return StepResult::Sync;                                                                     \
-    body                                                                                           \
+#define SYNC(body)                                                             \
+  do {                                                                         \
+    if (!resolveSync)                                                          \
+      return StepResult::Sync;                                                 \
+    body                                                                       \
   } while (0)
-#define GREG                                                                                       \
-  (*({                                                                                             \
-    if (RS1 >= ctx.numGlobals)                                                                     \
-      FAULT(FaultKind::BadGlobalRegister, RS1);                                                    \
-    &ctx.globalRegisters[RS1];                                                                     \
+#define GREG                                                                   \
+  (*({                                                                         \
+    if (RS1 >= ctx.numGlobals)                                                 \
+      FAULT(FaultKind::BadGlobalRegister, RS1);                                \
+    &ctx.globalRegisters[RS1];                                                 \
   }))
 #define BARRIER() return StepResult::BarrierWait
-#define SEMACQ(n)                                                                                  \
-  do {                                                                                             \
-    if ((n) >= ctx.numGlobals)                                                                     \
-      FAULT(FaultKind::BadGlobalRegister, (n));                                                    \
-    return StepResult::SemAcquire;                                                                 \
+#define SEMACQ(n)                                                              \
+  do {                                                                         \
+    if ((n) >= ctx.numGlobals)                                                 \
+      FAULT(FaultKind::BadGlobalRegister, (n));                                \
+    return StepResult::SemAcquire;                                             \
   } while (0)
-#define SEMREL(n)                                                                                  \
-  do {                                                                                             \
-    if ((n) >= ctx.numGlobals)                                                                     \
-      FAULT(FaultKind::BadGlobalRegister, (n));                                                    \
-    return StepResult::SemRelease;                                                                 \
+#define SEMREL(n)                                                              \
+  do {                                                                         \
+    if ((n) >= ctx.numGlobals)                                                 \
+      FAULT(FaultKind::BadGlobalRegister, (n));                                \
+    return StepResult::SemRelease;                                             \
   } while (0)
-#define LOAD_LOCAL(T, addr)                                                                        \
-  ({                                                                                               \
-    uint32_t a_ = (addr);                                                                          \
-    if (a_ - LocalStoreBase > localLimit - sizeof(T) || (a_ & (sizeof(T) - 1)))                    \
-      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);                                \
-    T v_;                                                                                          \
-    std::memcpy(&v_, L + a_, sizeof(T));                                                           \
-    v_;                                                                                            \
+#define LOAD_LOCAL(T, addr)                                                    \
+  ({                                                                           \
+    uint32_t a_ = (addr);                                                      \
+    if (a_ - LocalStoreBase > localLimit - sizeof(T) ||                        \
+        (a_ & (sizeof(T) - 1)))                                                \
+      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);            \
+    T v_;                                                                      \
+    std::memcpy(&v_, L + a_, sizeof(T));                                       \
+    v_;                                                                        \
   })
-#define STORE_LOCAL(T, addr, value)                                                                \
-  do {                                                                                             \
-    uint32_t a_ = (addr);                                                                          \
-    if (a_ - LocalStoreBase > localLimit - sizeof(T) || (a_ & (sizeof(T) - 1)))                    \
-      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);                                \
-    T v_ = (value);                                                                                \
-    std::memcpy(L + a_, &v_, sizeof(T));                                                           \
+#define STORE_LOCAL(T, addr, value)                                            \
+  do {                                                                         \
+    uint32_t a_ = (addr);                                                      \
+    if (a_ - LocalStoreBase > localLimit - sizeof(T) ||                        \
+        (a_ & (sizeof(T) - 1)))                                                \
+      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);            \
+    T v_ = (value);                                                            \
+    std::memcpy(L + a_, &v_, sizeof(T));                                       \
   } while (0)
-#define LOAD_GLOBAL(addr)                                                                          \
-  ({                                                                                               \
-    uint32_t a_ = (addr);                                                                          \
-    if (a_ >= ctx.globalWords)                                                                     \
-      FAULT(FaultKind::GlobalOutOfRange, a_);                                                      \
-    std::atomic_ref<uint32_t>(G[a_]).load(std::memory_order_relaxed);                              \
+#define LOAD_GLOBAL(addr)                                                      \
+  ({                                                                           \
+    uint32_t a_ = (addr);                                                      \
+    if (a_ >= ctx.globalWords)                                                 \
+      FAULT(FaultKind::GlobalOutOfRange, a_);                                  \
+    std::atomic_ref<uint32_t>(G[a_]).load(std::memory_order_relaxed);          \
   })
-#define STORE_GLOBAL(addr, value)                                                                  \
-  do {                                                                                             \
-    uint32_t a_ = (addr);                                                                          \
-    if (a_ >= ctx.globalWords)                                                                     \
-      FAULT(FaultKind::GlobalOutOfRange, a_);                                                      \
-    std::atomic_ref<uint32_t>(G[a_]).store((value), std::memory_order_relaxed);                    \
+#define STORE_GLOBAL(addr, value)                                              \
+  do {                                                                         \
+    uint32_t a_ = (addr);                                                      \
+    if (a_ >= ctx.globalWords)                                                 \
+      FAULT(FaultKind::GlobalOutOfRange, a_);                                  \
+    std::atomic_ref<uint32_t>(G[a_]).store((value),                            \
+                                           std::memory_order_relaxed);         \
   } while (0)
 #define THREAD_ID (t.id)
 #define CORE_ID (t.core)
@@ -236,16 +243,16 @@ StepResult step(ThreadState &t, const ExecContext &ctx, bool resolveSync) {
 #define CLOCK() static_cast<uint32_t>(t.executed - 1)
 #define PRINT_INT(v) (t.output += formatPrintInt(static_cast<int32_t>(v)))
 #define PRINT_FLOAT(v) (t.output += formatPrintFloat(asFloat(v)))
-#define PRINT(fmt, args)                                                                           \
-  do {                                                                                             \
-    if (!executePrint(t, ctx, (fmt), (args)))                                                      \
-      return StepResult::Fault;                                                                    \
+#define PRINT(fmt, args)                                                       \
+  do {                                                                         \
+    if (!executePrint(t, ctx, (fmt), (args)))                                  \
+      return StepResult::Fault;                                                \
   } while (0)
 
   switch (I->op) {
-#define TRAX_EXEC(ENUM, BODY)                                                                      \
-  case static_cast<uint16_t>(isa::Op::ENUM): {                                                     \
-    BODY                                                                                           \
+#define TRAX_EXEC(ENUM, BODY)                                                  \
+  case static_cast<uint16_t>(isa::Op::ENUM): {                                 \
+    BODY                                                                       \
   } break;
 #include "trax/sim/Semantics.def"
 #undef TRAX_EXEC
@@ -260,7 +267,8 @@ StepResult step(ThreadState &t, const ExecContext &ctx, bool resolveSync) {
   default:
     FAULT(FaultKind::JumpOutsideText, PC_BYTES);
   }
-  if (I->handlerIndex >= NumDecodedOps && (R[2] < ctx.dataEnd || R[2] > ctx.localStoreSize))
+  if (I->handlerIndex >= NumDecodedOps &&
+      (R[2] < ctx.dataEnd || R[2] > ctx.localStoreSize))
     FAULT(FaultKind::StackOverflow, R[2]);
   ++t.pc;
   return StepResult::Next;

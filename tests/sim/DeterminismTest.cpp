@@ -1,5 +1,5 @@
-// The same program and options give bit-identical memory, output and counts for any number
-// of host threads and any quantum (for race-free programs).
+// The same program and options give bit-identical memory, output and counts for
+// any number of host threads and any quantum (for race-free programs).
 #include "TestUtil.h"
 
 #include "trax/sim/DemoPrograms.h"
@@ -37,8 +37,9 @@ Outcome runMandelbrot(unsigned hostThreads, uint64_t quantum) {
 
 TEST(Determinism, MandelbrotIdenticalForAnyHostThreadCountAndQuantum) {
   Outcome ref = runMandelbrot(1, 1 << 20);
-  for (auto [threads, quantum] : {std::pair{2u, uint64_t(1) << 20}, std::pair{3u, uint64_t(97)},
-                                  std::pair{8u, uint64_t(5000)}}) {
+  for (auto [threads, quantum] :
+       {std::pair{2u, uint64_t(1) << 20}, std::pair{3u, uint64_t(97)},
+        std::pair{8u, uint64_t(5000)}}) {
     Outcome o = runMandelbrot(threads, quantum);
     EXPECT_EQ(o.fb, ref.fb);
     EXPECT_EQ(o.stats.instructions, ref.stats.instructions);

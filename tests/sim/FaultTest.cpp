@@ -1,4 +1,5 @@
-// Every kind of fault stops the run with a report naming thread, pc, instruction, address.
+// Every kind of fault stops the run with a report naming thread, pc,
+// instruction, address.
 #include "TestUtil.h"
 
 #include <gtest/gtest.h>
@@ -10,7 +11,8 @@ using isa::Op;
 using namespace reg;
 using test::runProgram;
 
-FaultReport expectFault(const ProgramBuilder &p, FaultKind kind, ChipConfig chip = test::smallChip()) {
+FaultReport expectFault(const ProgramBuilder &p, FaultKind kind,
+                        ChipConfig chip = test::smallChip()) {
   auto r = runProgram(p, chip);
   EXPECT_TRUE(r.result.fault);
   if (!r.result.fault)
@@ -164,7 +166,8 @@ TEST(Fault, PrintWithBadFormat) {
   p.r(Op::PRINT, 0, a0, a1);
   p.halt();
   auto f = expectFault(p, FaultKind::PrintError);
-  EXPECT_NE(f.message.find("unknown conversion"), std::string::npos) << f.message;
+  EXPECT_NE(f.message.find("unknown conversion"), std::string::npos)
+      << f.message;
   ProgramBuilder q;
   q.r(Op::PRINT, 0, zero, zero); // format at address 0
   expectFault(q, FaultKind::LocalOutOfRange);
@@ -195,7 +198,8 @@ TEST(Fault, ConfigurationErrors) {
   addFrameBuffer(image, 4, 4, 1);
   finishImage(image, 1 << 16);
   ChipConfig chip = test::smallChip();
-  EXPECT_THROW(Machine(p.program(), chip, image), ConfigError); // fma program, no --fma
+  EXPECT_THROW(Machine(p.program(), chip, image),
+               ConfigError); // fma program, no --fma
   chip.fma = true;
   EXPECT_NO_THROW(Machine(p.program(), chip, image));
   chip.localStoreSize = 1000; // not a multiple of 16

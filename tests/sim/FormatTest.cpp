@@ -23,9 +23,12 @@ std::string fmt(std::string_view f, std::vector<uint32_t> args,
 uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }
 
 TEST(Format, Integers) {
-  EXPECT_EQ(fmt("%d %i %u", {uint32_t(-5), 7, uint32_t(-1)}), "-5 7 4294967295");
-  EXPECT_EQ(fmt("%x %X %o %#x %#o", {255, 255, 8, 255, 8}), "ff FF 10 0xff 010");
-  EXPECT_EQ(fmt("[%5d|%-5d|%05d|%+d|% d]", {42, 42, 42, 42, 42}), "[   42|42   |00042|+42| 42]");
+  EXPECT_EQ(fmt("%d %i %u", {uint32_t(-5), 7, uint32_t(-1)}),
+            "-5 7 4294967295");
+  EXPECT_EQ(fmt("%x %X %o %#x %#o", {255, 255, 8, 255, 8}),
+            "ff FF 10 0xff 010");
+  EXPECT_EQ(fmt("[%5d|%-5d|%05d|%+d|% d]", {42, 42, 42, 42, 42}),
+            "[   42|42   |00042|+42| 42]");
   EXPECT_EQ(fmt("%.3d %ld %hhd", {7, 8, 9}), "007 8 9");
   EXPECT_EQ(fmt("%d", {0x80000000u}), "-2147483648");
 }
@@ -34,7 +37,8 @@ TEST(Format, FloatsAreBinary32Words) {
   EXPECT_EQ(fmt("%f", {bits(1.5f)}), "1.500000");
   EXPECT_EQ(fmt("%.2f %e %g", {bits(3.14159f), bits(1000.0f), bits(0.0001f)}),
             "3.14 1.000000e+03 0.0001");
-  EXPECT_EQ(fmt("%8.3f|%-8.1f|", {bits(-2.5f), bits(2.25f)}), "  -2.500|2.2     |");
+  EXPECT_EQ(fmt("%8.3f|%-8.1f|", {bits(-2.5f), bits(2.25f)}),
+            "  -2.500|2.2     |");
   EXPECT_EQ(fmt("%f %f", {bits(INFINITY), 0x7fc00000u}), "inf nan");
   EXPECT_EQ(fmt("%.9g", {bits(0.1f)}), "0.100000001");
 }

@@ -1,6 +1,7 @@
-// Decoding, encoding and disassembly agree with the table for every instruction.
-#include "trax/isa/Disassembler.h"
+// Decoding, encoding and disassembly agree with the table for every
+// instruction.
 #include "trax/isa/Isa.h"
+#include "trax/isa/Disassembler.h"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +21,9 @@ Fields sample(Op op) {
   if (i.fields & FieldRs3)
     f.rs3 = 12;
   if (i.fields & FieldImm)
-    f.imm = i.format == Format::ISH ? 31 : i.format == Format::U ? 0xfffff : minImm(i.format);
+    f.imm = i.format == Format::ISH ? 31
+            : i.format == Format::U ? 0xfffff
+                                    : minImm(i.format);
   return f;
 }
 
@@ -53,17 +56,21 @@ TEST(Isa, EveryInstructionRoundTrips) {
 
 TEST(Isa, CanonicalDisassembly) {
   EXPECT_EQ(disassemble(encode({Op::ADD, 4, 5, 63, 0, 0})), "add a0, a1, s27");
-  EXPECT_EQ(disassemble(encode({Op::ADDI, 2, 2, 0, 0, -16})), "addi sp, sp, -16");
+  EXPECT_EQ(disassemble(encode({Op::ADDI, 2, 2, 0, 0, -16})),
+            "addi sp, sp, -16");
   EXPECT_EQ(disassemble(encode({Op::LW, 12, 3, 0, 0, 8})), "lw t0, 8(fp)");
   EXPECT_EQ(disassemble(encode({Op::SW, 0, 2, 1, 0, -4})), "sw ra, -4(sp)");
   EXPECT_EQ(disassemble(encode({Op::BNE, 0, 4, 0, 0, -3})), "bne a0, zero, -3");
   EXPECT_EQ(disassemble(encode({Op::JAL, 1, 0, 0, 0, 100})), "jal ra, 100");
-  EXPECT_EQ(disassemble(encode({Op::LUI, 5, 0, 0, 0, 0x12345})), "lui a1, 74565");
+  EXPECT_EQ(disassemble(encode({Op::LUI, 5, 0, 0, 0, 0x12345})),
+            "lui a1, 74565");
   EXPECT_EQ(disassemble(encode({Op::GINC, 4, 0, 0, 0, 0})), "ginc a0, (zero)");
   EXPECT_EQ(disassemble(encode({Op::GSET, 0, 6, 7, 0, 0})), "gset a3, (a2)");
   EXPECT_EQ(disassemble(encode({Op::BARRIER})), "barrier");
-  EXPECT_EQ(disassemble(encode({Op::FCVT_S_W, 40, 12, 0, 0, 0})), "fcvt.s.w s4, t0");
-  EXPECT_EQ(disassemble(encode({Op::FMADD, 4, 5, 6, 7, 0})), "fmadd a0, a1, a2, a3");
+  EXPECT_EQ(disassemble(encode({Op::FCVT_S_W, 40, 12, 0, 0, 0})),
+            "fcvt.s.w s4, t0");
+  EXPECT_EQ(disassemble(encode({Op::FMADD, 4, 5, 6, 7, 0})),
+            "fmadd a0, a1, a2, a3");
   EXPECT_EQ(disassemble(0u), ".word 0x00000000");
 }
 

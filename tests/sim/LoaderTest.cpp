@@ -1,4 +1,5 @@
-// The ELF loader's validation: every malformed input is a LoadError naming the problem.
+// The ELF loader's validation: every malformed input is a LoadError naming the
+// problem.
 #include "trax/sim/ProgramBuilder.h"
 
 #include <cstring>
@@ -62,11 +63,13 @@ TEST(Loader, TruncatedFiles) {
   auto e = goodElf();
   for (size_t n : {size_t(0), size_t(3), size_t(20), size_t(51)})
     EXPECT_NE(loadError(std::vector<uint8_t>(e.begin(), e.begin() + n)), "");
-  EXPECT_NE(loadError(std::vector<uint8_t>(e.begin(), e.begin() + 60)).find("program header"),
+  EXPECT_NE(loadError(std::vector<uint8_t>(e.begin(), e.begin() + 60))
+                .find("program header"),
             std::string::npos);
   // Cut inside .text: the segment lies outside the file.
   uint32_t textOff = get32(e, 52 + 4);
-  EXPECT_NE(loadError(std::vector<uint8_t>(e.begin(), e.begin() + textOff + 2)).find("outside the file"),
+  EXPECT_NE(loadError(std::vector<uint8_t>(e.begin(), e.begin() + textOff + 2))
+                .find("outside the file"),
             std::string::npos);
 }
 
@@ -127,7 +130,8 @@ TEST(Loader, MissingFile) {
     loadProgramFile("/nonexistent/prog.elf");
     FAIL();
   } catch (const LoadError &e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/prog.elf: cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/prog.elf: cannot open"),
+              std::string::npos);
   }
 }
 

@@ -1,5 +1,6 @@
-// Random programs: never a host crash, and the fast interpreter and step() (the same
-// Semantics.def through two different loops) agree on every register, pc, count and fault.
+// Random programs: never a host crash, and the fast interpreter and step() (the
+// same Semantics.def through two different loops) agree on every register, pc,
+// count and fault.
 #include "TestUtil.h"
 
 #include "trax/isa/Disassembler.h"
@@ -20,9 +21,10 @@ struct Rng {
   }
 };
 
-// A random decodable non-synchronising instruction, biased towards small registers and
-// in-range branch offsets so that programs run for a while.
-uint32_t randomInsn(Rng &rng, int index, int length) { // index counts from the first random word
+// A random decodable non-synchronising instruction, biased towards small
+// registers and in-range branch offsets so that programs run for a while.
+uint32_t randomInsn(Rng &rng, int index,
+                    int length) { // index counts from the first random word
   for (;;) {
     uint32_t w = rng.next();
     auto f = isa::decode(w);
@@ -33,8 +35,10 @@ uint32_t randomInsn(Rng &rng, int index, int length) { // index counts from the 
       continue;
     f->rd &= 15, f->rs1 &= 15, f->rs2 &= 15, f->rs3 &= 15;
     if (i.flags & isa::F_BRANCH || f->op == Op::JAL)
-      f->imm = rng.next() % 5 ? 1 + static_cast<int32_t>(rng.next() % (length - index + 2))
-                              : -static_cast<int32_t>(rng.next() % (index + 3)); // mostly forward
+      f->imm = rng.next() % 5
+                   ? 1 + static_cast<int32_t>(rng.next() % (length - index + 2))
+                   : -static_cast<int32_t>(rng.next() %
+                                           (index + 3)); // mostly forward
     if (i.flags & (isa::F_LOAD | isa::F_STORE)) {
       f->rs1 = sp; // near the stack top so that some accesses succeed
       f->imm = -static_cast<int32_t>(rng.next() % 64) * 4;
@@ -129,8 +133,9 @@ TEST(RandomPrograms, FastInterpreterAndStepAgree) {
   // The generator must exercise both endings, or the comparison proves little.
   EXPECT_GT(faults, 100);
   EXPECT_GT(halts, 100);
-  std::printf("random programs: %d faulted, %d halted, %d hit the instruction limit\n", faults,
-              halts, limits);
+  std::printf(
+      "random programs: %d faulted, %d halted, %d hit the instruction limit\n",
+      faults, halts, limits);
 }
 
 TEST(RandomPrograms, RandomWordsNeverCrashTheHost) {

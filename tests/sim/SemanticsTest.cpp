@@ -1,5 +1,5 @@
-// Every instruction's semantics, edge cases included, run through the whole simulator
-// (builder -> ELF -> loader -> decoder -> interpreter).
+// Every instruction's semantics, edge cases included, run through the whole
+// simulator (builder -> ELF -> loader -> decoder -> interpreter).
 #include "TestUtil.h"
 
 #include <bit>
@@ -16,13 +16,15 @@ using namespace reg;
 using test::runProgram;
 
 uint32_t f2u(float f) { return std::bit_cast<uint32_t>(f); }
-constexpr uint32_t QNaN = 0x7fc00000u, PInf = 0x7f800000u, NInf = 0xff800000u, NZero = 0x80000000u;
-constexpr uint32_t MinDenorm = 0x00000001u, MaxDenorm = 0x007fffffu, MinNormal = 0x00800000u;
+constexpr uint32_t QNaN = 0x7fc00000u, PInf = 0x7f800000u, NInf = 0xff800000u,
+                   NZero = 0x80000000u;
+constexpr uint32_t MinDenorm = 0x00000001u, MaxDenorm = 0x007fffffu,
+                   MinNormal = 0x00800000u;
 constexpr uint32_t SNaN = 0x7fa00001u, NegNaNPayload = 0xffc12345u;
 
-// Ops checked in this file, declared next to the test that checks them (ctest runs every
-// test in its own process, so the list cannot be collected at run time); the last test fails
-// if a table op is checked nowhere.
+// Ops checked in this file, declared next to the test that checks them (ctest
+// runs every test in its own process, so the list cannot be collected at run
+// time); the last test fails if a table op is checked nowhere.
 std::set<Op> &covered() {
   static std::set<Op> s;
   return s;
@@ -31,9 +33,11 @@ bool covers(std::initializer_list<Op> ops) {
   covered().insert(ops.begin(), ops.end());
   return true;
 }
-#define TRAX_COVERS(NAME, ...) [[maybe_unused]] const bool covers##NAME = covers({__VA_ARGS__});
+#define TRAX_COVERS(NAME, ...)                                                 \
+  [[maybe_unused]] const bool covers##NAME = covers({__VA_ARGS__});
 
-uint32_t exec(Op op, uint32_t a, uint32_t b = 0, uint32_t c = 0, ChipConfig chip = test::smallChip()) {
+uint32_t exec(Op op, uint32_t a, uint32_t b = 0, uint32_t c = 0,
+              ChipConfig chip = test::smallChip()) {
   covered().insert(op);
   ProgramBuilder p;
   p.li(a0, a);
@@ -63,7 +67,8 @@ uint32_t execImm(Op op, uint32_t a, int32_t imm) {
   return r.reg(a3);
 }
 
-TRAX_COVERS(IntegerAluWrapsAndShiftsUseLowFiveBits, Op::ADD, Op::SUB, Op::AND, Op::OR, Op::XOR, Op::SLL, Op::SRL, Op::SRA, Op::SLT, Op::SLTU)
+TRAX_COVERS(IntegerAluWrapsAndShiftsUseLowFiveBits, Op::ADD, Op::SUB, Op::AND,
+            Op::OR, Op::XOR, Op::SLL, Op::SRL, Op::SRA, Op::SLT, Op::SLTU)
 TEST(Semantics, IntegerAluWrapsAndShiftsUseLowFiveBits) {
   EXPECT_EQ(exec(Op::ADD, 0x7fffffffu, 1), 0x80000000u);
   EXPECT_EQ(exec(Op::ADD, 0xffffffffu, 1), 0u);
@@ -89,7 +94,8 @@ TEST(Semantics, IntegerAluWrapsAndShiftsUseLowFiveBits) {
   EXPECT_EQ(exec(Op::SLTU, 5, 5), 0u);
 }
 
-TRAX_COVERS(ImmediateForms, Op::ADDI, Op::ANDI, Op::ORI, Op::XORI, Op::SLTI, Op::SLTIU, Op::SLLI, Op::SRLI, Op::SRAI, Op::LUI)
+TRAX_COVERS(ImmediateForms, Op::ADDI, Op::ANDI, Op::ORI, Op::XORI, Op::SLTI,
+            Op::SLTIU, Op::SLLI, Op::SRLI, Op::SRAI, Op::LUI)
 TEST(Semantics, ImmediateForms) {
   EXPECT_EQ(execImm(Op::ADDI, 5, -6), 0xffffffffu);
   EXPECT_EQ(execImm(Op::ADDI, 0x7fffffffu, 1), 0x80000000u);
@@ -117,7 +123,8 @@ TEST(Semantics, ImmediateForms) {
   EXPECT_EQ(r.reg(a5), 0u);
 }
 
-TRAX_COVERS(MultiplyAndDivide, Op::MUL, Op::MULH, Op::MULHU, Op::DIV, Op::DIVU, Op::REM, Op::REMU)
+TRAX_COVERS(MultiplyAndDivide, Op::MUL, Op::MULH, Op::MULHU, Op::DIV, Op::DIVU,
+            Op::REM, Op::REMU)
 TEST(Semantics, MultiplyAndDivide) {
   EXPECT_EQ(exec(Op::MUL, 0x10000u, 0x10000u), 0u);
   EXPECT_EQ(exec(Op::MUL, 0xffffffffu, 0xffffffffu), 1u);
@@ -127,7 +134,8 @@ TEST(Semantics, MultiplyAndDivide) {
   EXPECT_EQ(exec(Op::MULHU, 0xffffffffu, 0xffffffffu), 0xfffffffeu);
   EXPECT_EQ(exec(Op::MULHU, 0x80000000u, 2), 1u);
   EXPECT_EQ(exec(Op::DIV, uint32_t(-7), 2), uint32_t(-3));
-  EXPECT_EQ(exec(Op::DIV, 0x80000000u, 0xffffffffu), 0x80000000u); // INT_MIN / -1
+  EXPECT_EQ(exec(Op::DIV, 0x80000000u, 0xffffffffu),
+            0x80000000u); // INT_MIN / -1
   EXPECT_EQ(exec(Op::DIV, 7, 0xffffffffu), uint32_t(-7));
   EXPECT_EQ(exec(Op::DIVU, 0xffffffffu, 2), 0x7fffffffu);
   EXPECT_EQ(exec(Op::DIVU, 0x80000000u, 0xffffffffu), 0u);
@@ -158,9 +166,9 @@ TEST(Semantics, FloatArithmeticIeee) {
   EXPECT_EQ(exec(Op::FADD, PInf, NInf), QNaN);
   EXPECT_EQ(exec(Op::FADD, NZero, NZero), NZero);
   EXPECT_EQ(exec(Op::FADD, NZero, 0), 0u);
-  EXPECT_EQ(exec(Op::FADD, SNaN, f2u(1.0f)), QNaN);        // canonical NaN
+  EXPECT_EQ(exec(Op::FADD, SNaN, f2u(1.0f)), QNaN); // canonical NaN
   EXPECT_EQ(exec(Op::FADD, NegNaNPayload, f2u(1.0f)), QNaN);
-  EXPECT_EQ(exec(Op::FADD, MinDenorm, MinDenorm), 2u);      // denormals are kept
+  EXPECT_EQ(exec(Op::FADD, MinDenorm, MinDenorm), 2u); // denormals are kept
   EXPECT_EQ(exec(Op::FADD, MaxDenorm, MinDenorm), MinNormal);
   EXPECT_EQ(exec(Op::FSUB, f2u(1.0f), f2u(1.0f)), 0u);
   EXPECT_EQ(exec(Op::FSUB, PInf, PInf), QNaN);
@@ -169,10 +177,12 @@ TEST(Semantics, FloatArithmeticIeee) {
   EXPECT_EQ(exec(Op::FMUL, PInf, 0), QNaN);
   EXPECT_EQ(exec(Op::FMUL, f2u(-2.0f), 0), NZero);
   EXPECT_EQ(exec(Op::FMUL, f2u(0x1p100f), f2u(0x1p100f)), PInf);
-  EXPECT_EQ(exec(Op::FMUL, f2u(3.0f), f2u(1.0f / 3.0f)), f2u(3.0f * (1.0f / 3.0f)));
+  EXPECT_EQ(exec(Op::FMUL, f2u(3.0f), f2u(1.0f / 3.0f)),
+            f2u(3.0f * (1.0f / 3.0f)));
 }
 
-TRAX_COVERS(FloatMinMaxSignCompare, Op::FMIN, Op::FMAX, Op::FSGNJ, Op::FABS, Op::FNEG, Op::FEQ, Op::FLT, Op::FLE)
+TRAX_COVERS(FloatMinMaxSignCompare, Op::FMIN, Op::FMAX, Op::FSGNJ, Op::FABS,
+            Op::FNEG, Op::FEQ, Op::FLT, Op::FLE)
 TEST(Semantics, FloatMinMaxSignCompare) {
   EXPECT_EQ(exec(Op::FMIN, f2u(1.0f), f2u(-1.0f)), f2u(-1.0f));
   EXPECT_EQ(exec(Op::FMIN, 0, NZero), NZero);
@@ -187,7 +197,8 @@ TEST(Semantics, FloatMinMaxSignCompare) {
   EXPECT_EQ(exec(Op::FMAX, MinDenorm, 0), MinDenorm);
   EXPECT_EQ(exec(Op::FSGNJ, f2u(3.0f), NZero), f2u(-3.0f));
   EXPECT_EQ(exec(Op::FSGNJ, NegNaNPayload, 0), 0x7fc12345u);
-  EXPECT_EQ(exec(Op::FABS, NegNaNPayload), 0x7fc12345u); // NaN kept, sign cleared
+  EXPECT_EQ(exec(Op::FABS, NegNaNPayload),
+            0x7fc12345u); // NaN kept, sign cleared
   EXPECT_EQ(exec(Op::FABS, NZero), 0u);
   EXPECT_EQ(exec(Op::FNEG, 0), NZero);
   EXPECT_EQ(exec(Op::FNEG, SNaN), SNaN | 0x80000000u);
@@ -200,7 +211,8 @@ TEST(Semantics, FloatMinMaxSignCompare) {
   EXPECT_EQ(exec(Op::FLE, PInf, QNaN), 0u);
 }
 
-TRAX_COVERS(Conversions, Op::FCVT_S_W, Op::FCVT_S_WU, Op::FCVT_W_S, Op::FCVT_WU_S)
+TRAX_COVERS(Conversions, Op::FCVT_S_W, Op::FCVT_S_WU, Op::FCVT_W_S,
+            Op::FCVT_WU_S)
 TEST(Semantics, Conversions) {
   EXPECT_EQ(exec(Op::FCVT_S_W, 0xffffffffu), f2u(-1.0f));
   EXPECT_EQ(exec(Op::FCVT_S_W, 0x80000000u), f2u(-2147483648.0f));
@@ -223,7 +235,8 @@ TEST(Semantics, Conversions) {
   EXPECT_EQ(exec(Op::FCVT_WU_S, NegNaNPayload), 0u);
 }
 
-TRAX_COVERS(SpecialFunctionEdges, Op::FDIV, Op::FRCP, Op::FSQRT, Op::FRSQRT, Op::FRCPA, Op::FRSQRTA, Op::FDIVA)
+TRAX_COVERS(SpecialFunctionEdges, Op::FDIV, Op::FRCP, Op::FSQRT, Op::FRSQRT,
+            Op::FRCPA, Op::FRSQRTA, Op::FDIVA)
 TEST(Semantics, SpecialFunctionEdges) {
   EXPECT_EQ(exec(Op::FDIV, f2u(1.0f), f2u(3.0f)), f2u(1.0f / 3.0f));
   EXPECT_EQ(exec(Op::FDIV, f2u(1.0f), 0), PInf);
@@ -239,14 +252,16 @@ TEST(Semantics, SpecialFunctionEdges) {
   EXPECT_EQ(exec(Op::FSQRT, NZero), NZero);
   EXPECT_EQ(exec(Op::FSQRT, PInf), PInf);
   EXPECT_EQ(exec(Op::FSQRT, f2u(2.0f)), f2u(std::sqrt(2.0f)));
-  EXPECT_EQ(exec(Op::FSQRT, MinDenorm), f2u(static_cast<float>(std::sqrt(2.0) * 0x1p-75)));
+  EXPECT_EQ(exec(Op::FSQRT, MinDenorm),
+            f2u(static_cast<float>(std::sqrt(2.0) * 0x1p-75)));
   EXPECT_EQ(exec(Op::FRSQRT, f2u(4.0f)), f2u(0.5f));
   EXPECT_EQ(exec(Op::FRSQRT, 0), PInf);
   EXPECT_EQ(exec(Op::FRSQRT, NZero), NInf);
   EXPECT_EQ(exec(Op::FRSQRT, PInf), 0u);
   EXPECT_EQ(exec(Op::FRSQRT, f2u(-4.0f)), QNaN);
   EXPECT_EQ(exec(Op::FRSQRT, QNaN), QNaN);
-  EXPECT_EQ(exec(Op::FRSQRT, MinDenorm), f2u(static_cast<float>(std::sqrt(2.0) * 0x1p74)));
+  EXPECT_EQ(exec(Op::FRSQRT, MinDenorm),
+            f2u(static_cast<float>(std::sqrt(2.0) * 0x1p74)));
   EXPECT_EQ(exec(Op::FRCPA, NZero), NInf);
   EXPECT_EQ(exec(Op::FRCPA, PInf), 0u);
   EXPECT_EQ(exec(Op::FRCPA, NegNaNPayload), QNaN);
@@ -256,15 +271,18 @@ TEST(Semantics, SpecialFunctionEdges) {
   EXPECT_EQ(exec(Op::FRSQRTA, PInf), 0u);
   EXPECT_NEAR(std::bit_cast<float>(exec(Op::FRSQRTA, f2u(4.0f))), 0.5f, 1e-5f);
   EXPECT_EQ(exec(Op::FDIVA, 0, 0), QNaN);
-  EXPECT_NEAR(std::bit_cast<float>(exec(Op::FDIVA, f2u(1.0f), f2u(3.0f))), 1.0f / 3.0f, 1e-5f);
+  EXPECT_NEAR(std::bit_cast<float>(exec(Op::FDIVA, f2u(1.0f), f2u(3.0f))),
+              1.0f / 3.0f, 1e-5f);
 }
 
-TRAX_COVERS(FusedMultiplyAddNeedsTheFeature, Op::FMADD, Op::FMSUB, Op::FNMADD, Op::FNMSUB)
+TRAX_COVERS(FusedMultiplyAddNeedsTheFeature, Op::FMADD, Op::FMSUB, Op::FNMADD,
+            Op::FNMSUB)
 TEST(Semantics, FusedMultiplyAddNeedsTheFeature) {
   ChipConfig fma = test::smallChip();
   fma.fma = true;
   float a = 1.0f + 0x1p-12f, b = 1.0f - 0x1p-12f; // a*b = 1 - 2^-24 exactly
-  EXPECT_EQ(exec(Op::FMADD, f2u(a), f2u(b), f2u(-1.0f), fma), f2u(-0x1p-24f)); // one rounding
+  EXPECT_EQ(exec(Op::FMADD, f2u(a), f2u(b), f2u(-1.0f), fma),
+            f2u(-0x1p-24f)); // one rounding
   EXPECT_EQ(exec(Op::FMSUB, f2u(a), f2u(b), f2u(1.0f), fma), f2u(-0x1p-24f));
   EXPECT_EQ(exec(Op::FNMADD, f2u(a), f2u(b), f2u(-1.0f), fma), f2u(0x1p-24f));
   EXPECT_EQ(exec(Op::FNMSUB, f2u(a), f2u(b), f2u(1.0f), fma), f2u(0x1p-24f));
@@ -279,9 +297,11 @@ TEST(Semantics, FusedMultiplyAddNeedsTheFeature) {
   EXPECT_NE(r.result.fault->message.find("fmadd"), std::string::npos);
 }
 
-TRAX_COVERS(LocalLoadsAndStores, Op::LB, Op::LBU, Op::LH, Op::LHU, Op::LW, Op::SB, Op::SH, Op::SW)
+TRAX_COVERS(LocalLoadsAndStores, Op::LB, Op::LBU, Op::LH, Op::LHU, Op::LW,
+            Op::SB, Op::SH, Op::SW)
 TEST(Semantics, LocalLoadsAndStores) {
-  for (Op op : {Op::LB, Op::LBU, Op::LH, Op::LHU, Op::LW, Op::SB, Op::SH, Op::SW})
+  for (Op op :
+       {Op::LB, Op::LBU, Op::LH, Op::LHU, Op::LW, Op::SB, Op::SH, Op::SW})
     covered().insert(op);
   ProgramBuilder p;
   uint32_t buf = p.dataWords(std::vector<uint32_t>{0x8081f2f3u, 0});
@@ -327,9 +347,11 @@ TEST(Semantics, GlobalMemoryAndHeader) {
   EXPECT_EQ(r.machine->readGlobal(r.reg(a1) + 5), 0x12345678u);
 }
 
-TRAX_COVERS(BranchesAndJumps, Op::BEQ, Op::BNE, Op::BLT, Op::BGE, Op::BLTU, Op::BGEU, Op::JAL, Op::JALR)
+TRAX_COVERS(BranchesAndJumps, Op::BEQ, Op::BNE, Op::BLT, Op::BGE, Op::BLTU,
+            Op::BGEU, Op::JAL, Op::JALR)
 TEST(Semantics, BranchesAndJumps) {
-  for (Op op : {Op::BEQ, Op::BNE, Op::BLT, Op::BGE, Op::BLTU, Op::BGEU, Op::JAL, Op::JALR})
+  for (Op op : {Op::BEQ, Op::BNE, Op::BLT, Op::BGE, Op::BLTU, Op::BGEU, Op::JAL,
+                Op::JALR})
     covered().insert(op);
   // Each branch adds its bit to a5 when taken: expect exactly the taken set.
   ProgramBuilder p;
@@ -339,10 +361,12 @@ TEST(Semantics, BranchesAndJumps) {
     Op op;
     unsigned x, y;
     bool taken;
-  } cases[] = {{Op::BEQ, a0, a0, true},  {Op::BEQ, a0, a1, false}, {Op::BNE, a0, a1, true},
-               {Op::BLT, a0, a1, true},  {Op::BLT, a1, a0, false}, {Op::BGE, a1, a0, true},
-               {Op::BGE, a1, a1, true},  {Op::BLTU, a1, a0, true}, {Op::BLTU, a0, a1, false},
-               {Op::BGEU, a0, a1, true}, {Op::BGEU, a1, a0, false}};
+  } cases[] = {{Op::BEQ, a0, a0, true},   {Op::BEQ, a0, a1, false},
+               {Op::BNE, a0, a1, true},   {Op::BLT, a0, a1, true},
+               {Op::BLT, a1, a0, false},  {Op::BGE, a1, a0, true},
+               {Op::BGE, a1, a1, true},   {Op::BLTU, a1, a0, true},
+               {Op::BLTU, a0, a1, false}, {Op::BGEU, a0, a1, true},
+               {Op::BGEU, a1, a0, false}};
   uint32_t expected = 0;
   for (unsigned k = 0; k < std::size(cases); ++k) {
     auto skip = p.newLabel();
@@ -376,7 +400,8 @@ TEST(Semantics, BranchesAndJumps) {
   EXPECT_NE(r.reg(ra), 0u);
 }
 
-TRAX_COVERS(ThreadInformationRandAndClock, Op::THREADID, Op::COREID, Op::L2ID, Op::RAND, Op::CLOCK)
+TRAX_COVERS(ThreadInformationRandAndClock, Op::THREADID, Op::COREID, Op::L2ID,
+            Op::RAND, Op::CLOCK)
 TEST(Semantics, ThreadInformationRandAndClock) {
   for (Op op : {Op::THREADID, Op::COREID, Op::L2ID, Op::RAND, Op::CLOCK})
     covered().insert(op);
@@ -396,7 +421,8 @@ TEST(Semantics, ThreadInformationRandAndClock) {
     EXPECT_EQ(r.reg(a0, k), k);
     EXPECT_EQ(r.reg(a1, k), k / 3);
     EXPECT_EQ(r.reg(a2, k), k / 3 / 2);
-    float x = std::bit_cast<float>(r.reg(a3, k)), y = std::bit_cast<float>(r.reg(a4, k));
+    float x = std::bit_cast<float>(r.reg(a3, k)),
+          y = std::bit_cast<float>(r.reg(a4, k));
     EXPECT_GE(x, 0.0f);
     EXPECT_LT(x, 1.0f);
     EXPECT_NE(x, y);
@@ -418,7 +444,8 @@ TEST(Semantics, Printing) {
   ProgramBuilder p;
   uint32_t fmt = p.string("x=%d f=%.2f s=%s c=%c|%5u|\n");
   uint32_t str = p.string("hi");
-  uint32_t args = p.dataWords(std::vector<uint32_t>{uint32_t(-3), f2u(2.5f), 0, 'Z', 42});
+  uint32_t args =
+      p.dataWords(std::vector<uint32_t>{uint32_t(-3), f2u(2.5f), 0, 'Z', 42});
   p.li(t(0), str);
   p.li(t(1), args);
   p.store(Op::SW, t(0), t(1), 8);
@@ -436,8 +463,9 @@ TEST(Semantics, Printing) {
 
 // Runs last in this file (gtest keeps declaration order within a file).
 TEST(Semantics, ZZEveryTableInstructionIsChecked) {
-  std::set<Op> elsewhere = {Op::GINC, Op::GDEC, Op::GADD, Op::GINCRESET, Op::GREAD, Op::GSET,
-                            Op::BARRIER, Op::SEMACQ, Op::SEMREL}; // SyncTest.cpp
+  std::set<Op> elsewhere = {Op::GINC,  Op::GDEC, Op::GADD,    Op::GINCRESET,
+                            Op::GREAD, Op::GSET, Op::BARRIER, Op::SEMACQ,
+                            Op::SEMREL}; // SyncTest.cpp
   for (unsigned k = 0; k < isa::NumOps; ++k) {
     Op op = static_cast<Op>(k);
     EXPECT_TRUE(covered().count(op) || elsewhere.count(op))

@@ -1,5 +1,5 @@
-// Global registers, barrier and semaphores: resolved serially in thread-id order, so the
-// values handed out do not depend on host threads.
+// Global registers, barrier and semaphores: resolved serially in thread-id
+// order, so the values handed out do not depend on host threads.
 #include "TestUtil.h"
 
 #include <gtest/gtest.h>
@@ -15,11 +15,11 @@ TEST(Sync, GlobalRegisterOperations) {
   ProgramBuilder p;
   p.li(a0, 3); // register number
   p.li(a1, 10);
-  p.r(Op::GSET, 0, a0, a1);        // G3 = 10
-  p.r(Op::GINC, s(0), a0);         // 10, G3 = 11
-  p.r(Op::GDEC, s(1), a0);         // 11, G3 = 10
+  p.r(Op::GSET, 0, a0, a1); // G3 = 10
+  p.r(Op::GINC, s(0), a0);  // 10, G3 = 11
+  p.r(Op::GDEC, s(1), a0);  // 11, G3 = 10
   p.li(a2, 5);
-  p.r(Op::GADD, s(2), a0, a2);     // 10, G3 = 15
+  p.r(Op::GADD, s(2), a0, a2); // 10, G3 = 15
   p.li(a2, 16);
   p.r(Op::GINCRESET, s(3), a0, a2); // 15, G3 = 0 (15 + 1 reaches 16)
   p.r(Op::GREAD, s(4), a0);         // 0
@@ -56,7 +56,8 @@ TEST(Sync, AtomicIncHandsOutValuesInThreadIdOrder) {
 }
 
 TEST(Sync, BarrierWaitsForEveryThread) {
-  // Thread k stores k+1 to global word 100+k, barrier, then reads its neighbour's word.
+  // Thread k stores k+1 to global word 100+k, barrier, then reads its
+  // neighbour's word.
   ProgramBuilder p;
   p.r(Op::THREADID, a0, 0);
   auto skip = p.newLabel();
@@ -85,7 +86,8 @@ TEST(Sync, BarrierWaitsForEveryThread) {
 }
 
 TEST(Sync, SemaphoreGivesMutualExclusion) {
-  // Each thread: acquire, read-modify-write global word 200 over several rounds, release.
+  // Each thread: acquire, read-modify-write global word 200 over several
+  // rounds, release.
   ProgramBuilder p;
   p.r(Op::SEMACQ, 0, zero);
   p.i(Op::LDG, t(0), zero, 200);

@@ -14,7 +14,9 @@ struct Run {
   RunResult result;
   std::string output;
   const ThreadState &thread(uint32_t k = 0) const { return machine->thread(k); }
-  uint32_t reg(unsigned r, uint32_t k = 0) const { return machine->thread(k).regs[r]; }
+  uint32_t reg(unsigned r, uint32_t k = 0) const {
+    return machine->thread(k).regs[r];
+  }
 };
 
 inline ChipConfig smallChip(uint32_t tms = 1, uint32_t tps = 1) {
@@ -26,8 +28,8 @@ inline ChipConfig smallChip(uint32_t tms = 1, uint32_t tps = 1) {
   return c;
 }
 
-inline Run runProgram(const ProgramBuilder &b, ChipConfig chip = smallChip(), uint32_t width = 4,
-                      uint32_t height = 4) {
+inline Run runProgram(const ProgramBuilder &b, ChipConfig chip = smallChip(),
+                      uint32_t width = 4, uint32_t height = 4) {
   Run r;
   Program p = b.program("test.elf");
   MemoryImage image;

@@ -1,5 +1,5 @@
-// trax-mkdemo: writes a small TRaX executable built with the program builder, so that the
-// simulator can be demonstrated before trax-cc exists.
+// trax-mkdemo: writes a small TRaX executable built with the program builder,
+// so that the simulator can be demonstrated before trax-cc exists.
 #include "trax/sim/DemoPrograms.h"
 
 #include <CLI/CLI.hpp>
@@ -11,7 +11,8 @@ int main(int argc, char **argv) {
   std::string output;
   uint32_t maxIterations = 256;
   app.add_option("-o,--output", output, "executable to write")->required();
-  app.add_option("--max-iterations", maxIterations, "mandelbrot iteration limit")
+  app.add_option("--max-iterations", maxIterations,
+                 "mandelbrot iteration limit")
       ->check(CLI::Range(1u, 1u << 20));
   try {
     app.parse(argc, argv);
@@ -20,9 +21,11 @@ int main(int argc, char **argv) {
   }
   std::vector<uint8_t> elf = trax::sim::mandelbrotProgram(maxIterations).elf();
   std::ofstream out(output, std::ios::binary);
-  out.write(reinterpret_cast<const char *>(elf.data()), static_cast<std::streamsize>(elf.size()));
+  out.write(reinterpret_cast<const char *>(elf.data()),
+            static_cast<std::streamsize>(elf.size()));
   if (!out) {
-    std::fprintf(stderr, "trax-mkdemo: error: %s: cannot write\n", output.c_str());
+    std::fprintf(stderr, "trax-mkdemo: error: %s: cannot write\n",
+                 output.c_str());
     return 2;
   }
   return 0;

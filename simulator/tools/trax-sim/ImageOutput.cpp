@@ -21,7 +21,8 @@ void writeImage(const std::string &path, uint32_t width, uint32_t height,
   bool floats = ext == "exr" || ext == "hdr" || ext == "pfm";
   auto out = OIIO::ImageOutput::create(path);
   if (!out)
-    throw std::runtime_error(path + ": cannot write this image format (" + OIIO::geterror() + ")");
+    throw std::runtime_error(path + ": cannot write this image format (" +
+                             OIIO::geterror() + ")");
   OIIO::ImageSpec spec(static_cast<int>(width), static_cast<int>(height), 3,
                        floats ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
   if (!out->open(path, spec))
@@ -38,7 +39,8 @@ void writeImage(const std::string &path, uint32_t width, uint32_t height,
     std::vector<uint8_t> bytes(rgb.size());
     for (uint32_t y = 0; y < height; ++y)
       for (size_t k = 0; k < rowValues; ++k)
-        bytes[y * rowValues + k] = toByte(rgb[(height - 1 - y) * rowValues + k]);
+        bytes[y * rowValues + k] =
+            toByte(rgb[(height - 1 - y) * rowValues + k]);
     ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
   }
   if (!ok || !out->close())

@@ -1,5 +1,5 @@
-// trax-sim's command line, in one place so that other components (scene loading) can add
-// their options and memory-image parts cleanly.
+// trax-sim's command line, in one place so that other components (scene
+// loading) can add their options and memory-image parts cleanly.
 #pragma once
 
 #include "trax/MemoryImage.h"
@@ -21,11 +21,15 @@ struct Options {
   sim::ChipConfig chip;
   bool disassemble = false;
   bool quiet = false;
-  timing::TimingCliOptions timing; // --timing and its options (simulator/timing/cli)
-  bool explainLayout = false; // --explain-layout (SceneCli.cpp): print the parts, then exit
-  // Called in order after the frame buffer is allocated and before END_MEMORY is set; this
-  // is where scene parts get built (e.g. by the scene library, from --model etc.).
-  std::vector<std::function<void(MemoryImage &, const sim::Program &)>> imageParts;
+  timing::TimingCliOptions
+      timing; // --timing and its options (simulator/timing/cli)
+  bool explainLayout =
+      false; // --explain-layout (SceneCli.cpp): print the parts, then exit
+  // Called in order after the frame buffer is allocated and before END_MEMORY
+  // is set; this is where scene parts get built (e.g. by the scene library,
+  // from --model etc.).
+  std::vector<std::function<void(MemoryImage &, const sim::Program &)>>
+      imageParts;
 };
 
 // Declares every option on `app`, storing into `options`.

@@ -34,7 +34,8 @@ nlohmann::json statsJson(const sim::RunResult &r, const sim::ChipConfig &chip,
       ops[isa::info(static_cast<isa::Op>(k)).mnemonic] = s.byOp[k];
   j["by_opcode"] = ops;
   j["host_seconds"] = s.hostSeconds;
-  j["instructions_per_second"] = s.hostSeconds > 0 ? s.instructions / s.hostSeconds : 0.0;
+  j["instructions_per_second"] =
+      s.hostSeconds > 0 ? s.instructions / s.hostSeconds : 0.0;
   if (r.fault) {
     j["fault"] = {{"kind", sim::faultKindName(r.fault->kind)},
                   {"thread", r.fault->thread},
@@ -53,9 +54,10 @@ std::string summaryText(const sim::RunResult &r, const sim::ChipConfig &chip) {
   std::string out;
   char line[256];
   std::snprintf(line, sizeof line,
-                "trax-sim: %u threads (%u TMs x %u TPs), %u halted, %llu rounds, %u host threads\n",
-                s.threads, chip.tms, chip.tps, s.halted, static_cast<unsigned long long>(s.rounds),
-                s.hostThreads);
+                "trax-sim: %u threads (%u TMs x %u TPs), %u halted, %llu "
+                "rounds, %u host threads\n",
+                s.threads, chip.tms, chip.tps, s.halted,
+                static_cast<unsigned long long>(s.rounds), s.hostThreads);
   out += line;
   std::snprintf(line, sizeof line, "instructions: %llu\n",
                 static_cast<unsigned long long>(s.instructions));
@@ -64,12 +66,14 @@ std::string summaryText(const sim::RunResult &r, const sim::ChipConfig &chip) {
   for (const auto &[name, count] : byClass(s)) {
     std::snprintf(line, sizeof line, " %s %llu (%.1f%%)", name.c_str(),
                   static_cast<unsigned long long>(count),
-                  100.0 * static_cast<double>(count) / static_cast<double>(s.instructions));
+                  100.0 * static_cast<double>(count) /
+                      static_cast<double>(s.instructions));
     out += line;
   }
   out += "\n";
   double rate = s.hostSeconds > 0 ? s.instructions / s.hostSeconds : 0;
-  std::snprintf(line, sizeof line, "host time: %.3f s, %.1f M simulated instructions per second\n",
+  std::snprintf(line, sizeof line,
+                "host time: %.3f s, %.1f M simulated instructions per second\n",
                 s.hostSeconds, rate / 1e6);
   out += line;
   return out;

@@ -8,8 +8,10 @@
 
 namespace trax::simtool {
 
-nlohmann::json statsJson(const sim::RunResult &result, const sim::ChipConfig &chip,
+nlohmann::json statsJson(const sim::RunResult &result,
+                         const sim::ChipConfig &chip,
                          const std::string &program);
-std::string summaryText(const sim::RunResult &result, const sim::ChipConfig &chip);
+std::string summaryText(const sim::RunResult &result,
+                        const sim::ChipConfig &chip);
 
 } // namespace trax::simtool

@@ -1,11 +1,13 @@
-// trax-sim: the functional simulator. Exit status: 0 success, 1 the simulated program
-// faulted, 2 usage or input error (bad flag, missing/malformed file, impossible chip).
+// trax-sim: the functional simulator. Exit status: 0 success, 1 the simulated
+// program faulted, 2 usage or input error (bad flag, missing/malformed file,
+// impossible chip).
 #include "ImageOutput.h"
 #include "Options.h"
 #include "Report.h"
 
 #include "trax/isa/Disassembler.h"
 #include "trax/scene/SceneMemory.h"
+#include "trax/debuginfo/FaultLocation.h"
 #include "trax/sim/Machine.h"
 
 #include <cstdio>
@@ -18,8 +20,8 @@ namespace {
 
 int disassemble(const sim::Program &p) {
   for (size_t k = 0; k < p.text.size(); ++k)
-    std::printf("%08x: %08x  %s\n", static_cast<unsigned>(p.textBase + 4 * k), p.text[k],
-                isa::disassemble(p.text[k]).c_str());
+    std::printf("%08x: %08x  %s\n", static_cast<unsigned>(p.textBase + 4 * k),
+                p.text[k], isa::disassemble(p.text[k]).c_str());
   return 0;
 }
 
@@ -28,7 +30,7 @@ int run(const simtool::Options &o) {
   if (o.disassemble)
     return disassemble(program);
   MemoryImage image;
-  sim::addFrameBuffer(image, o.width, o.height, o.chip.tms);
+  sim::addFrameBuffer(image, o.width, o.height, o.chip.tms, o.chip.globalWords);
   for (const auto &part : o.imageParts)
     part(image, program);
   sim::finishImage(image, o.chip.globalWords);
@@ -37,7 +39,8 @@ int run(const simtool::Options &o) {
     return 0;
   }
   if (o.timing.active()) {
-    timing::TimingRunFiles files{o.program, o.statsFile, o.quiet, nullptr, o.width * o.height * 3};
+    timing::TimingRunFiles files{o.program, o.statsFile, o.quiet, nullptr,
+                                 o.width * o.height * 3};
     if (!o.output.empty())
       files.writeImage = [&](const std::vector<uint32_t> &words) {
         std::vector<float> rgb(words.size());
@@ -62,13 +65,18 @@ int run(const simtool::Options &o) {
   }
   if (result.fault) {
     std::fprintf(stderr, "trax-sim: %s\n", result.fault->message.c_str());
+    std::fputs(debuginfo::faultLocationText(*result.fault,
+                                             debuginfo::SourceMap::fromFile(o.program))
+                   .c_str(),
+               stderr);
     return 1;
   }
   if (!o.output.empty()) {
     uint32_t fb = image.slot(TRAX_START_FB);
     std::vector<float> rgb(size_t(o.width) * o.height * 3);
     for (size_t k = 0; k < rgb.size(); ++k)
-      rgb[k] = std::bit_cast<float>(machine.readGlobal(fb + static_cast<uint32_t>(k)));
+      rgb[k] = std::bit_cast<float>(
+          machine.readGlobal(fb + static_cast<uint32_t>(k)));
     simtool::writeImage(o.output, o.width, o.height, rgb);
   }
   return 0;
@@ -77,7 +85,8 @@ int run(const simtool::Options &o) {
 } // namespace
 
 int main(int argc, char **argv) {
-  CLI::App app{"trax-sim: runs a TRaX executable on a functional model of the chip"};
+  CLI::App app{
+      "trax-sim: runs a TRaX executable on a functional model of the chip"};
   simtool::Options options;
   simtool::addOptions(app, options);
   try {

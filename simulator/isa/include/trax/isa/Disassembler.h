@@ -1,6 +1,7 @@
-// Prints instructions in the canonical assembly syntax of docs/isa.md: the mnemonic, a
-// space, then the table's operands with registers by software name, immediates in decimal
-// and branch/jal targets as the signed word offset the encoding holds.
+// Prints instructions in the canonical assembly syntax of docs/isa.md: the
+// mnemonic, a space, then the table's operands with registers by software name,
+// immediates in decimal and branch/jal targets as the signed word offset the
+// encoding holds.
 #pragma once
 
 #include "trax/isa/Isa.h"

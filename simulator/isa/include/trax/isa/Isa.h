@@ -1,5 +1,6 @@
-// The TRaX ISA as data, generated from docs/isa.csv (trax/Instructions.inc): opcode enum,
-// per-instruction properties, decoding and encoding of instruction words.
+// The TRaX ISA as data, generated from docs/isa.csv (trax/Instructions.inc):
+// opcode enum, per-instruction properties, decoding and encoding of instruction
+// words.
 #pragma once
 
 #include <cstdint>
@@ -20,9 +21,37 @@ inline constexpr unsigned NumOps = 0
     ;
 #undef TRAX_INSN
 
-enum class Format : uint8_t { R, R1, RA, R0, RD, RS, RP, R4, I, ISH, IL, S, B, U, J };
+enum class Format : uint8_t {
+  R,
+  R1,
+  RA,
+  R0,
+  RD,
+  RS,
+  RP,
+  R4,
+  I,
+  ISH,
+  IL,
+  S,
+  B,
+  U,
+  J
+};
 enum class Unit : uint8_t {
-  INTADD, INTMUL, BITWISE, FPADD, FPMUL, FPMIN, FPCMP, FPINV, CONV, BLT, DEBUG, LOCAL, GLOBAL,
+  INTADD,
+  INTMUL,
+  BITWISE,
+  FPADD,
+  FPMUL,
+  FPMIN,
+  FPCMP,
+  FPINV,
+  CONV,
+  BLT,
+  DEBUG,
+  LOCAL,
+  GLOBAL,
   ATOMIC
 };
 enum class Feature : uint8_t { BASE, FMA };
@@ -43,8 +72,8 @@ enum Flag : uint32_t {
   F_MAY_FAULT = 1u << 12,
 };
 
-// The fields an instruction's assembly operands mention (from the table's operands column);
-// every other field of the word must be zero.
+// The fields an instruction's assembly operands mention (from the table's
+// operands column); every other field of the word must be zero.
 enum Field : uint8_t {
   FieldRd = 1,
   FieldRs1 = 2,
@@ -72,27 +101,30 @@ const char *unitName(Unit unit);
 // Looks an instruction up by mnemonic ("fcvt.s.w"); nullopt if there is none.
 std::optional<Op> opByMnemonic(std::string_view mnemonic);
 
-// An instruction word split into fields; `imm` is sign-extended (zero-extended for lui).
+// An instruction word split into fields; `imm` is sign-extended (zero-extended
+// for lui).
 struct Fields {
   Op op{};
   uint8_t rd = 0, rs1 = 0, rs2 = 0, rs3 = 0;
   int32_t imm = 0;
 };
 
-// Decodes a word; nullopt if it is no instruction (unknown opcode/funct, a non-zero unused
-// field, a shift amount outside 0..31). Feature-gated instructions decode regardless of
-// whether the chip has the feature; the caller checks info(op).feature.
+// Decodes a word; nullopt if it is no instruction (unknown opcode/funct, a
+// non-zero unused field, a shift amount outside 0..31). Feature-gated
+// instructions decode regardless of whether the chip has the feature; the
+// caller checks info(op).feature.
 std::optional<Fields> decode(uint32_t word);
 
-// Encodes fields into a word; throws std::invalid_argument if a register is above 63 or the
-// immediate does not fit the format.
+// Encodes fields into a word; throws std::invalid_argument if a register is
+// above 63 or the immediate does not fit the format.
 uint32_t encode(const Fields &fields);
 
 // Immediate range of a format: [minImm, maxImm].
 int32_t minImm(Format format);
 int32_t maxImm(Format format);
 
-// Software name of register r (isa.md "Software names"): zero ra sp fp a0..a7 t0..t23 s0..s27.
+// Software name of register r (isa.md "Software names"): zero ra sp fp a0..a7
+// t0..t23 s0..s27.
 const char *registerName(unsigned r);
 
 } // namespace trax::isa

@@ -1,6 +1,7 @@
-// Binary32 semantics of the TRaX FP instructions that the host's IEEE arithmetic does not
-// give directly: the canonical NaN, minNum/maxNum, saturating conversions, and the special
-// functions (correctly rounded and approximate). docs/isa.md "Floating point".
+// Binary32 semantics of the TRaX FP instructions that the host's IEEE
+// arithmetic does not give directly: the canonical NaN, minNum/maxNum,
+// saturating conversions, and the special functions (correctly rounded and
+// approximate). docs/isa.md "Floating point".
 #pragma once
 
 #include <bit>
@@ -11,10 +12,11 @@ namespace trax::sim {
 inline constexpr uint32_t CanonicalNaN = 0x7fc00000u;
 
 inline float asFloat(uint32_t bits) { return std::bit_cast<float>(bits); }
-// Every arithmetic NaN result becomes the canonical quiet NaN (x86 would give 0xffc00000
-// or propagate a payload).
+// Every arithmetic NaN result becomes the canonical quiet NaN (x86 would give
+// 0xffc00000 or propagate a payload).
 inline uint32_t canonical(float f) {
-  if (__builtin_expect(f != f, 0)) // rare: a predicted branch is cheaper than a cmov chain
+  if (__builtin_expect(
+          f != f, 0)) // rare: a predicted branch is cheaper than a cmov chain
     return CanonicalNaN;
   return std::bit_cast<uint32_t>(f);
 }
@@ -75,7 +77,8 @@ uint32_t fmaddOp(uint32_t a, uint32_t b, uint32_t c);
 uint32_t fmsubOp(uint32_t a, uint32_t b, uint32_t c);
 uint32_t fnmaddOp(uint32_t a, uint32_t b, uint32_t c);
 uint32_t fnmsubOp(uint32_t a, uint32_t b, uint32_t c);
-// The approximate mode (docs/isa.md "Approximate mode"): table seed + one Newton step.
+// The approximate mode (docs/isa.md "Approximate mode"): table seed + one
+// Newton step.
 uint32_t frcpApprox(uint32_t a);
 uint32_t frsqrtApprox(uint32_t a);
 uint32_t fdivApprox(uint32_t a, uint32_t b);

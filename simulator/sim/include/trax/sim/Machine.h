@@ -1,5 +1,5 @@
-// A functional TRaX chip: TMs x TPs threads running one program in deterministic rounds
-// (docs/simulator.md "Threads, rounds and determinism").
+// A functional TRaX chip: TMs x TPs threads running one program in
+// deterministic rounds (docs/simulator.md "Threads, rounds and determinism").
 #pragma once
 
 #include "trax/MemoryImage.h"
@@ -19,7 +19,8 @@
 
 namespace trax::sim {
 
-// A chip configuration that cannot run the program (bad sizes, missing feature).
+// A chip configuration that cannot run the program (bad sizes, missing
+// feature).
 struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -33,18 +34,27 @@ struct ChipConfig {
   uint64_t seed = 0;
   bool fma = false;
   uint64_t maxInstructions = 1ull << 32; // per thread
-  uint64_t quantum = 1ull << 20;         // instructions per thread per round at most
-  unsigned hostThreads = 0;              // 0: std::thread::hardware_concurrency()
-  uint64_t globalWords = 536870912;      // simtrax's MEMORY capacity (2 GiB), mapped lazily
+  uint64_t quantum = 1ull << 20; // instructions per thread per round at most
+  unsigned hostThreads = 0;      // 0: std::thread::hardware_concurrency()
+  uint64_t globalWords =
+      536870912; // simtrax's MEMORY capacity (2 GiB), mapped lazily
+};
+
+// Where a thread stands when a deadlock is reported.
+struct ThreadPlace {
+  uint32_t thread = 0;
+  uint32_t pc = 0; // byte address
+  ThreadStatus status{};
 };
 
 struct FaultReport {
   FaultKind kind{};
   uint32_t thread = 0, core = 0, tp = 0;
-  uint32_t pc = 0;          // byte address
-  std::string instruction;  // disassembly (or a note when there is none)
+  uint32_t pc = 0;         // byte address
+  std::string instruction; // disassembly (or a note when there is none)
   uint32_t address = 0;
-  std::string message;      // one line, everything above in words
+  std::string message; // one line, everything above in words
+  std::vector<ThreadPlace> threadPlaces; // Deadlock only: every thread, in id order
 };
 
 struct RunStats {
@@ -67,13 +77,14 @@ using OutputSink = std::function<void(std::string_view)>;
 class Machine {
 public:
   // Throws ConfigError when the chip cannot hold or run the program.
-  Machine(const Program &program, const ChipConfig &config, const MemoryImage &image);
+  Machine(const Program &program, const ChipConfig &config,
+          const MemoryImage &image);
   ~Machine();
   Machine(const Machine &) = delete;
   Machine &operator=(const Machine &) = delete;
 
-  // Runs until every thread halts or one faults. Program output goes to `sink` in
-  // thread-id order at the end of every round.
+  // Runs until every thread halts or one faults. Program output goes to `sink`
+  // in thread-id order at the end of every round.
   RunResult run(const OutputSink &sink);
 
   uint32_t readGlobal(uint32_t address) const;
@@ -104,12 +115,17 @@ private:
   ExecContext ctx_;
 };
 
-// Pre-decodes .text: one record per word, then OpEndOfText, then one OpBadTarget record per
-// branch or jal whose target lies outside .text. Writes to r0 go to SinkRegister.
+// Pre-decodes .text: one record per word, then OpEndOfText, then one
+// OpBadTarget record per branch or jal whose target lies outside .text. Writes
+// to r0 go to SinkRegister.
 std::vector<DecodedInsn> decodeProgram(const Program &program, bool fma);
 
-// The header slots and frame buffer of docs/isa.md "Global-memory layout" for a W x H image.
-void addFrameBuffer(MemoryImage &image, uint32_t width, uint32_t height, uint32_t numTms);
+// The header slots and frame buffer of docs/isa.md "Global-memory layout" for a
+// W x H image.
+// Throws ConfigError, before allocating, when the header and the frame buffer would not fit
+// `globalWords` words of global memory.
+void addFrameBuffer(MemoryImage &image, uint32_t width, uint32_t height, uint32_t numTms,
+                    uint64_t globalWords = ~uint64_t(0));
 // Sets END_MEMORY and MEM_SIZE once every part is allocated.
 void finishImage(MemoryImage &image, uint64_t globalWords);
 

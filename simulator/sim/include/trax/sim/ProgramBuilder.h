@@ -1,5 +1,6 @@
-// Builds TRaX executables in memory from C++ (until the assembler exists, and afterwards for
-// simulator unit tests): instructions by table op, labels for branches, data, a real ELF.
+// Builds TRaX executables in memory from C++ (until the assembler exists, and
+// afterwards for simulator unit tests): instructions by table op, labels for
+// branches, data, a real ELF.
 #pragma once
 
 #include "trax/isa/Isa.h"
@@ -15,7 +16,8 @@ namespace trax::sim {
 
 namespace reg {
 inline constexpr unsigned zero = 0, ra = 1, sp = 2, fp = 3;
-inline constexpr unsigned a0 = 4, a1 = 5, a2 = 6, a3 = 7, a4 = 8, a5 = 9, a6 = 10, a7 = 11;
+inline constexpr unsigned a0 = 4, a1 = 5, a2 = 6, a3 = 7, a4 = 8, a5 = 9,
+                          a6 = 10, a7 = 11;
 inline constexpr unsigned t(unsigned k) { return 12 + k; } // t0..t23
 inline constexpr unsigned s(unsigned k) { return 36 + k; } // s0..s27
 } // namespace reg
@@ -31,13 +33,19 @@ public:
   Label newLabel();
   void bind(Label label);
   // The byte address the next instruction will have.
-  uint32_t here() const { return TextBase + 4 * static_cast<uint32_t>(words_.size()); }
+  uint32_t here() const {
+    return TextBase + 4 * static_cast<uint32_t>(words_.size());
+  }
 
   // Any instruction by its fields (those the format does not use must be 0).
-  void emit(isa::Op op, unsigned rd = 0, unsigned rs1 = 0, unsigned rs2 = 0, int32_t imm = 0,
-            unsigned rs3 = 0);
-  void r(isa::Op op, unsigned rd, unsigned rs1, unsigned rs2 = 0) { emit(op, rd, rs1, rs2); }
-  void i(isa::Op op, unsigned rd, unsigned rs1, int32_t imm) { emit(op, rd, rs1, 0, imm); }
+  void emit(isa::Op op, unsigned rd = 0, unsigned rs1 = 0, unsigned rs2 = 0,
+            int32_t imm = 0, unsigned rs3 = 0);
+  void r(isa::Op op, unsigned rd, unsigned rs1, unsigned rs2 = 0) {
+    emit(op, rd, rs1, rs2);
+  }
+  void i(isa::Op op, unsigned rd, unsigned rs1, int32_t imm) {
+    emit(op, rd, rs1, 0, imm);
+  }
   // Stores: value register rs2 to imm(rs1).
   void store(isa::Op op, unsigned value, unsigned base, int32_t imm) {
     emit(op, 0, base, value, imm);
@@ -68,7 +76,8 @@ public:
   void setSlotMask(uint64_t mask) { slotMask_ = mask, hasSlotMask_ = true; }
   void setEntry(Label label) { entry_ = label.id, hasEntry_ = true; }
 
-  // The ELF executable; throws std::logic_error for an unbound label or a target out of range.
+  // The ELF executable; throws std::logic_error for an unbound label or a
+  // target out of range.
   std::vector<uint8_t> elf() const;
   Program program(const std::string &name = "<builder>") const;
 
