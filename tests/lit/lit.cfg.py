@@ -18,8 +18,15 @@ config.substitutions.append(("%python", config.python_executable))
 config.substitutions.append(("%shared", os.path.join(os.path.dirname(config.trax_src_root), "shared")))
 if os.path.exists(os.path.join(config.trax_lib_dir, "libTRaX.so")):
     config.available_features.add("trax-backend")
-    config.substitutions.append(("%llc", "llc -load=%s -mtriple=trax-unknown-elf"
-                                 % os.path.join(config.trax_lib_dir, "libTRaX.so")))
+    # A sanitizer build's plugin needs the sanitizer runtime in (uninstrumented) llc; llc's
+    # own allocations are not ours to leak-check.
+    llc = "llc"
+    preload = getattr(config, "trax_sanitizer_preload", "")
+    if preload:
+        llc = "env LD_PRELOAD='%s' ASAN_OPTIONS=detect_leaks=0 llc" % preload
+        config.available_features.add("sanitizer")
+    config.substitutions.append(("%llc", "%s -load=%s -mtriple=trax-unknown-elf"
+                                 % (llc, os.path.join(config.trax_lib_dir, "libTRaX.so"))))
 for tool in ["trax-sim", "trax-cc", "trax-as", "trax-objdump", "trax-ld", "trax-llc"]:
     if os.path.exists(os.path.join(config.trax_tools_dir, tool)):
         config.available_features.add(tool)
