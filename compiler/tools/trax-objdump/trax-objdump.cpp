@@ -106,6 +106,8 @@ public:
       : Path(Path), Obj(Obj), Opts(Opts), DisAsm(DisAsm) {}
 
   bool run() {
+    if (!validate())
+      return false;
     outs() << Path << ":\tfile format elf32-trax\n";
     if (Opts.Headers && !headers())
       return false;
@@ -126,6 +128,62 @@ private:
     return false;
   }
   bool error(Error E) { return error(toString(std::move(E))); }
+
+  // LLVM's ELFObjectFile reports some malformed tables with report_fatal_error (an abort)
+  // when iterated; check them with the error-returning ELFFile interface first.
+  bool validate() {
+    const auto &File = Obj.getELFFile();
+    auto SectionsOrErr = File.sections();
+    if (!SectionsOrErr)
+      return error(SectionsOrErr.takeError());
+    auto Sections = *SectionsOrErr;
+    for (unsigned I = 0; I < Sections.size(); ++I) {
+      const auto &Shdr = Sections[I];
+      std::string Where = "section " + std::to_string(I);
+      if (auto Name = File.getSectionName(Shdr); !Name)
+        return error(Where + ": " + toString(Name.takeError()));
+      if (Shdr.sh_type == ELF::SHT_SYMTAB) {
+        auto Symbols = File.symbols(&Shdr);
+        if (!Symbols)
+          return error(Where + ": " + toString(Symbols.takeError()));
+        auto Strtab = File.getStringTableForSymtab(Shdr, Sections);
+        if (!Strtab)
+          return error(Where + ": " + toString(Strtab.takeError()));
+        for (const auto &Sym : *Symbols) {
+          if (auto Name = Sym.getName(*Strtab); !Name)
+            return error(Where + ": " + toString(Name.takeError()));
+          if (Sym.st_shndx >= Sections.size() && Sym.st_shndx < ELF::SHN_LORESERVE)
+            return error(Where + ": a symbol has section index " + Twine(Sym.st_shndx) +
+                         " past the " + Twine(Sections.size()) + " sections");
+          if (Sym.st_shndx == ELF::SHN_XINDEX)
+            return error(Where + ": SHN_XINDEX symbols are not supported");
+        }
+      }
+      if (Shdr.sh_type == ELF::SHT_REL)
+        return error(Where + ": SHT_REL relocations are not used by TRaX (expected SHT_RELA)");
+      if (Shdr.sh_type == ELF::SHT_RELA) {
+        if (Shdr.sh_info >= Sections.size() || Shdr.sh_link >= Sections.size() ||
+            Sections[Shdr.sh_link].sh_type != ELF::SHT_SYMTAB)
+          return error(Where + ": relocation section with bad sh_info " + Twine(Shdr.sh_info) +
+                       " or sh_link " + Twine(Shdr.sh_link));
+        auto Relas = File.relas(Shdr);
+        if (!Relas)
+          return error(Where + ": " + toString(Relas.takeError()));
+        auto Symbols = File.symbols(&Sections[Shdr.sh_link]);
+        if (!Symbols)
+          return error(Where + ": " + toString(Symbols.takeError()));
+        for (const auto &R : *Relas)
+          if (R.getSymbol(false) >= Symbols->size())
+            return error(Where + ": a relocation refers to symbol " +
+                         Twine(R.getSymbol(false)) + " past the " + Twine(Symbols->size()) +
+                         " symbols");
+      }
+      if (Shdr.sh_type != ELF::SHT_NOBITS && Shdr.sh_type != ELF::SHT_NULL)
+        if (auto Contents = File.getSectionContents(Shdr); !Contents)
+          return error(Where + ": " + toString(Contents.takeError()));
+    }
+    return true;
+  }
 
   bool headers() {
     const auto &H = Obj.getELFFile().getHeader();
