@@ -23,6 +23,7 @@
 #include <llvm/Support/Program.h>
 #include <llvm/Support/SourceMgr.h>
 #include <llvm/Support/raw_ostream.h>
+#include <llvm/Transforms/Utils/Cloning.h>
 
 using namespace trax::driver;
 
@@ -244,7 +245,7 @@ private:
     if (!machine && !options_.emitLLVM)
       return 1;
     optimizeModule(*program, machine, options_.optLevel, Pipeline::PerModule);
-    recordSlotMask(*program, computeSlotMask(*program));
+    recordSlotMask(*program, slotMaskOf(*program, machine));
     if (!verify(*program, "the linked program"))
       return 1;
     std::string output = outputName("a.out");
@@ -271,6 +272,24 @@ private:
     std::vector<std::string> inputs = {std::string(object)};
     inputs.insert(inputs.end(), objects.begin(), objects.end());
     return runLinker(options_, toolchain_, inputs, output);
+  }
+
+  // At -O0 the header addresses are not folded to constants (they pass through
+  // allocas), which would make the mask all ones; the mask of an optimised copy
+  // is just as valid (the optimiser removes header reads but never adds any,
+  // and a read it removed is unused).
+  uint64_t slotMaskOf(const llvm::Module &program,
+                      llvm::TargetMachine *machine) {
+    if (options_.optLevel > 0)
+      return computeSlotMask(program);
+    std::unique_ptr<llvm::Module> copy = llvm::CloneModule(program);
+    for (llvm::Function &f : *copy) {
+      f.removeFnAttr(llvm::Attribute::OptimizeNone);
+      f.removeFnAttr(llvm::Attribute::NoInline);
+    }
+    prepareForWholeProgramOptimisation(*copy, /*inlineEverything=*/true);
+    optimizeModule(*copy, machine, 1, Pipeline::PerModule);
+    return computeSlotMask(*copy);
   }
 
   const Options &options_;

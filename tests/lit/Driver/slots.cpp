@@ -1,6 +1,8 @@
 // The linked program records the header slots it reads in .trax.slots (bit k = slot k).
 // XRES (1), INV_XRES (2), YRES (4) and START_FB (7): 2 + 4 + 16 + 128 = 150.
 // RUN: trax-cc -emit-llvm %s -o - | FileCheck %s
+// At -O0 too (the mask comes from an optimised copy; the code itself stays unoptimised).
+// RUN: trax-cc -O0 -emit-llvm %s -o - | FileCheck %s
 // A loop over every header slot makes the mask all ones.
 // RUN: trax-cc -emit-llvm -DWALK %s -o - | FileCheck %s --check-prefix=WALK
 // REQUIRES: trax-cc
