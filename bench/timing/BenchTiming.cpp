@@ -2,7 +2,8 @@
 // and shadow rays) on the Cornell box, 32 TMs x 32 TPs, 4 instruction caches x 16 banks per TM
 // (simtrax's course configuration), with 1 and 2 host threads. Checks that cycles, statistics
 // and the image are the same for both and that the image is the functional simulator's.
-// Run: ninja bench-timing (or build/bin/trax-bench-timing [width height [config-file]]).
+// Run: ninja bench-timing (or build/bin/trax-bench-timing [width height [config-file|-
+// [host-threads]]]).
 #include "RayCastProgram.h"
 
 #include "trax/scene/SceneMemory.h"
@@ -42,7 +43,7 @@ int main(int argc, char **argv) {
   const uint32_t width = argc > 1 ? std::atoi(argv[1]) : 128;
   const uint32_t height = argc > 2 ? std::atoi(argv[2]) : 128;
   timing::TimingConfig config;
-  if (argc > 3) {
+  if (argc > 3 && std::string(argv[3]) != "-") {
     config = timing::loadTimingConfigFile(argv[3]);
   } else {
     config.icache = {4, 16, 2};
@@ -72,7 +73,10 @@ int main(int argc, char **argv) {
               "wall s", "CPU s", "M instr/s", "M instr/CPU-s");
   int status = 0;
   std::optional<nlohmann::json> first;
-  for (unsigned threads : {1u, 2u}) {
+  std::vector<unsigned> threadCounts{1, 2};
+  if (argc > 4)
+    threadCounts = {static_cast<unsigned>(std::atoi(argv[4]))};
+  for (unsigned threads : threadCounts) {
     chip.hostThreads = threads;
     timing::TimingMachine machine(program, chip, config, image);
     const std::clock_t cpu0 = std::clock();

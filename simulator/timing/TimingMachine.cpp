@@ -21,6 +21,7 @@ using sim::ThreadStatus;
 
 constexpr uint64_t Never = NotYetKnown;
 constexpr unsigned RegisterSlots = sim::NumRegisterSlots;
+constexpr uint8_t NoUnit = 0xff;
 
 // What the issue logic needs to know of each decoded record, computed once.
 enum class Kind : uint8_t { Plain, Control, LoadGlobal, StoreGlobal, Clock };
@@ -56,6 +57,7 @@ struct WaitFor {
   enum Kind : uint8_t { None, Fetch, Unit };
   uint16_t fetch = 0; // index into Tm::fetchUsed
   uint8_t unit = 0;
+  bool pooled = false;
   Kind kind = None;
 };
 
@@ -84,6 +86,7 @@ struct Tm {
   // the TP's state so the per-cycle scan stays in a few cache lines.
   std::vector<uint64_t> wake;
   std::vector<WaitFor> waiting;
+  std::array<uint64_t, NumUnits> unitWaiters{}; // TPs (below 64) waiting for each unit
   uint64_t nextWake = 0;
   TmStats stats;
   CacheTags l1;
@@ -110,7 +113,9 @@ struct TimingMachine::Impl {
   TimingResult run(const sim::OutputSink &sink, const TimingOptions &options);
 
   void runTm(Tm &tm, uint64_t start, uint64_t end);
-  inline void attempt(Tm &tm, uint32_t p, uint64_t now);
+  // Both return the unit the TP's issue filled for this cycle, or NoUnit.
+  inline uint8_t attempt(Tm &tm, uint32_t p, uint64_t now);
+  inline uint8_t visit(Tm &tm, uint32_t p, uint64_t now);
   void charge(Tp &tp, uint64_t now, TmStats &s);
   void resolveMemory(uint64_t epochEnd);
   void resolveSync(std::optional<sim::FaultReport> &fault);
@@ -258,7 +263,7 @@ void TimingMachine::Impl::finishThread(Tm &tm, uint32_t p, uint64_t cycle) {
 
 // One issue attempt of TP p in cycle `now`: the in-order, single-issue pipeline's checks in
 // order (operands, instruction fetch, functional unit, L1 bank), then execution.
-inline void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
+inline uint8_t TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   Tp &tp = tm.tps[p];
   uint64_t &wake = tm.wake[p];
   ThreadState &t = *tp.t;
@@ -268,19 +273,12 @@ inline void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   const InstructionCacheConfig &ic = config_.icache;
   uint8_t &fetch = tm.fetchUsed[tp.fetchBase + ti.fetchBank];
 
-  // Fast path for a TP that already waits for a fetch slot or a unit: its operands stay ready,
+  // Fast path for a TP that already waits for a unit or a fetch slot: its operands stay ready,
   // so only those two checks can change; the stall keeps running (charged when it ends).
+  uint8_t filled = NoUnit;
+  const bool unitFull = ti.pooled && tm.unitUsed[ti.unit] >= unitCount_[ti.unit];
   if (tp.stall == Stall::Fetch || tp.stall == Stall::Unit) {
-    if (fetch >= ic.fetchesPerBank) {
-      if (tp.stall != Stall::Fetch) {
-        charge(tp, now, s);
-        tp.stall = Stall::Fetch;
-        tp.stallSince = now;
-      }
-      wake = now + 1;
-      return;
-    }
-    if (ti.pooled && tm.unitUsed[ti.unit] >= config_.units[ti.unit].count) {
+    if (unitFull) {
       if (tp.stall != Stall::Unit) {
         charge(tp, now, s);
         tp.stall = Stall::Unit;
@@ -288,7 +286,16 @@ inline void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
         tp.stallSince = now;
       }
       wake = now + 1;
-      return;
+      return filled;
+    }
+    if (fetch >= ic.fetchesPerBank) {
+      if (tp.stall != Stall::Fetch) {
+        charge(tp, now, s);
+        tp.stall = Stall::Fetch;
+        tp.stallSince = now;
+      }
+      wake = now + 1;
+      return filled;
     }
   }
   charge(tp, now, s);
@@ -307,20 +314,20 @@ inline void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     tp.stallDetail = producer;
     tp.stallSince = now;
     wake = ready;
-    return;
+    return filled;
+  }
+  if (unitFull) {
+    tp.stall = Stall::Unit;
+    tp.stallDetail = ti.unit;
+    tp.stallSince = now;
+    wake = now + 1;
+    return filled;
   }
   if (fetch >= ic.fetchesPerBank) {
     tp.stall = Stall::Fetch;
     tp.stallSince = now;
     wake = now + 1;
-    return;
-  }
-  if (ti.pooled && tm.unitUsed[ti.unit] >= config_.units[ti.unit].count) {
-    tp.stall = Stall::Unit;
-    tp.stallDetail = ti.unit;
-    tp.stallSince = now;
-    wake = now + 1;
-    return;
+    return filled;
   }
   const DecodedInsn &d = ctx_.code[pc];
   uint32_t line = 0;
@@ -333,14 +340,15 @@ inline void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
       tp.stall = Stall::BankConflict;
       tp.stallSince = now;
       wake = now + 1;
-      return;
+      return filled;
     }
     bank = line + 1;
   }
 
   // Issue.
   ++fetch;
-  ++tm.unitUsed[ti.unit];
+  if (ti.pooled && ++tm.unitUsed[ti.unit] == unitCount_[ti.unit])
+    filled = ti.unit;
   const StepResult r = sim::step(t, ctx_, false);
   ++s.issued;
   if (d.op < isa::NumOps) {
@@ -358,16 +366,16 @@ inline void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     tp.stallSince = now + 1;
     wake = Never;
     tm.syncs.push_back({now, tm.index, p});
-    return;
+    return filled;
   case StepResult::Halt:
     t.status = ThreadStatus::Halted;
     finishThread(tm, p, now);
-    return;
+    return filled;
   default: // a fault, recorded in the thread
     t.status = ThreadStatus::Faulted;
     tm.faulted = true;
     finishThread(tm, p, now);
-    return;
+    return filled;
   }
   if (t.executed >= chip_.maxInstructions) {
     t.status = ThreadStatus::Faulted;
@@ -376,7 +384,7 @@ inline void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     t.faultDetail = "the thread executed " + std::to_string(t.executed) + " instructions";
     tm.faulted = true;
     finishThread(tm, p, now);
-    return;
+    return filled;
   }
   wake = now + 1;
   switch (ti.kind) {
@@ -412,7 +420,7 @@ inline void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
       tm.requests.push_back({now, tm.index, p, static_cast<uint32_t>(tm.requests.size()), line,
                              false});
       tp.ready[ti.rd] = Never;
-      return;
+      return filled;
     }
     ++s.l1.accesses;
     CacheTags::Line &slot = tm.l1.slot(line);
@@ -437,13 +445,46 @@ inline void TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
       CacheTags::fill(slot, line, NotYetKnown, id);
       tp.ready[ti.rd] = Never;
     }
-    return;
+    return filled;
   }
   }
   if (ti.rd != sim::SinkRegister) {
     tp.ready[ti.rd] = now + ti.latency;
     tp.producer[ti.rd] = d.op;
   }
+  return filled;
+}
+
+// One TP's turn in cycle `now`: a TP that waits for a unit or fetch slot that is still taken
+// keeps waiting, decided from its compact wait record without touching its state; else a full
+// issue attempt. Keeps the wait record and the TM's per-unit waiter masks up to date.
+inline uint8_t TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
+  WaitFor &w = tm.waiting[p];
+  if (w.kind != WaitFor::None) {
+    const bool unitFull = w.pooled && tm.unitUsed[w.unit] >= unitCount_[w.unit];
+    if ((w.kind == WaitFor::Unit && unitFull) ||
+        (w.kind == WaitFor::Fetch && !unitFull && tm.fetchUsed[w.fetch] >= fetchesPerBank_)) {
+      tm.wake[p] = now + 1;
+      return NoUnit;
+    }
+  }
+  const uint8_t filled = attempt(tm, p, now);
+  const Tp &tp = tm.tps[p];
+  const uint64_t bit = p < 64 ? 1ull << p : 0;
+  if (w.kind == WaitFor::Unit)
+    tm.unitWaiters[w.unit] &= ~bit;
+  if (tp.stall == Stall::Fetch || tp.stall == Stall::Unit) {
+    const TimingInsn &ti = insns_[tp.t->pc];
+    w.fetch = static_cast<uint16_t>(tp.fetchBase + ti.fetchBank);
+    w.unit = ti.unit;
+    w.pooled = ti.pooled;
+    w.kind = tp.stall == Stall::Fetch ? WaitFor::Fetch : WaitFor::Unit;
+    if (w.kind == WaitFor::Unit)
+      tm.unitWaiters[w.unit] |= bit;
+  } else {
+    w.kind = WaitFor::None;
+  }
+  return filled;
 }
 
 // Simulates cycles [start, end) of one TM. Only this TM's state is touched.
@@ -455,33 +496,48 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
     std::fill(tm.fetchUsed.begin(), tm.fetchUsed.end(), 0);
     std::fill(tm.l1BankLine.begin(), tm.l1BankLine.end(), 0);
     uint64_t next = Never;
-    // Rotating priority: a different TP goes first every cycle.
-    uint32_t p = static_cast<uint32_t>(now % n);
-    for (uint32_t k = 0; k < n; ++k, p = p + 1 == n ? 0 : p + 1) {
-      uint64_t &wake = tm.wake[p];
-      if (wake <= now) {
-        // A TP that waits for a fetch slot or a unit that are still taken keeps waiting, its
-        // stall running on: decided from the compact wait record, without touching the TP.
-        WaitFor &w = tm.waiting[p];
-        if (w.kind == WaitFor::Fetch && tm.fetchUsed[w.fetch] >= fetchesPerBank_) {
-          wake = now + 1;
-        } else if (w.kind == WaitFor::Unit && tm.fetchUsed[w.fetch] < fetchesPerBank_ &&
-                   tm.unitUsed[w.unit] >= unitCount_[w.unit]) {
-          wake = now + 1;
-        } else {
-          attempt(tm, p, now);
-          const Tp &tp = tm.tps[p];
-          if (tp.stall == Stall::Fetch || tp.stall == Stall::Unit) {
-            const TimingInsn &ti = insns_[tp.t->pc];
-            w.fetch = static_cast<uint16_t>(tp.fetchBase + ti.fetchBank);
-            w.unit = ti.unit;
-            w.kind = tp.stall == Stall::Fetch ? WaitFor::Fetch : WaitFor::Unit;
-          } else {
-            w.kind = WaitFor::None;
+    // Rotating priority: TP (now mod n) goes first, then the following ones.
+    const uint32_t first = static_cast<uint32_t>(now % n);
+    if (n <= 64) {
+      // The awake TPs as a mask, visited in priority order. Once a unit is full for the
+      // cycle, the TPs that wait for it are dropped from the rest of the cycle at once (they
+      // stay awake for the next one): a unit-bound TM costs per issue, not per waiting TP.
+      uint64_t awake = 0;
+      for (uint32_t q = 0; q < n; ++q) {
+        const uint64_t w = tm.wake[q];
+        if (w <= now)
+          awake |= 1ull << q;
+        else
+          next = std::min(next, w);
+      }
+      uint64_t skipped = 0;
+      uint64_t pending[2] = {awake & (~0ull << first), awake & ((1ull << first) - 1)};
+      for (unsigned half = 0; half < 2; ++half) {
+        while (pending[half]) {
+          const uint32_t p = static_cast<uint32_t>(__builtin_ctzll(pending[half]));
+          pending[half] &= pending[half] - 1;
+          const uint8_t filled = visit(tm, p, now);
+          next = std::min(next, tm.wake[p]);
+          if (filled != NoUnit && tm.unitWaiters[filled]) {
+            const uint64_t drop = tm.unitWaiters[filled];
+            skipped |= (pending[0] | pending[1]) & drop;
+            pending[0] &= ~drop;
+            pending[1] &= ~drop;
           }
         }
       }
-      next = std::min(next, wake);
+      if (skipped) {
+        for (uint64_t b = skipped; b; b &= b - 1)
+          tm.wake[__builtin_ctzll(b)] = now + 1;
+        next = std::min(next, now + 1);
+      }
+    } else {
+      uint32_t p = first;
+      for (uint32_t k = 0; k < n; ++k, p = p + 1 == n ? 0 : p + 1) {
+        if (tm.wake[p] <= now)
+          visit(tm, p, now);
+        next = std::min(next, tm.wake[p]);
+      }
     }
     now = next;
   }
