@@ -44,8 +44,9 @@ struct Machine {
 
   std::mutex syncMutex;
   std::condition_variable syncChanged;
-  int running = 0;          // threads that have not halted
-  int waitingAtBarrier = 0; // threads inside barrier()
+  int running = 0;            // threads that have not halted
+  int waitingAtBarrier = 0;   // threads inside barrier()
+  int waitingOnSemaphore = 0; // threads blocked in semAcquire()
   uint64_t barrierGeneration = 0;
   std::vector<bool> semaphoreTaken;
 
@@ -67,6 +68,21 @@ struct Machine {
       waitingAtBarrier = 0;
       ++barrierGeneration;
       syncChanged.notify_all();
+    }
+    checkDeadlock();
+  }
+  // Every running thread blocked, some on a semaphore: nobody is left to
+  // release it (as trax-sim, stop with a report instead of hanging).
+  void checkDeadlock() {
+    if (running > 0 && waitingOnSemaphore > 0 &&
+        waitingAtBarrier + waitingOnSemaphore == running) {
+      flushOutput();
+      std::fprintf(stderr,
+                   "trax-host: deadlock: %d thread(s) wait on a semaphore, %d "
+                   "at a barrier, "
+                   "and no other thread is running\n",
+                   waitingOnSemaphore, waitingAtBarrier);
+      std::_Exit(1);
     }
   }
 };
@@ -147,8 +163,13 @@ void semAcquire(int sem) {
   if (sem < 0 || sem >= machine->options.numGlobals)
     fault("semaphore number out of range", sem);
   std::unique_lock lock(machine->syncMutex);
-  machine->syncChanged.wait(lock,
-                            [&] { return !machine->semaphoreTaken[sem]; });
+  if (machine->semaphoreTaken[sem]) {
+    ++machine->waitingOnSemaphore;
+    machine->checkDeadlock();
+    machine->syncChanged.wait(lock,
+                              [&] { return !machine->semaphoreTaken[sem]; });
+    --machine->waitingOnSemaphore;
+  }
   machine->semaphoreTaken[sem] = true;
 }
 
