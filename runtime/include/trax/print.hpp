@@ -31,6 +31,10 @@ TRAX_ALWAYS_INLINE void putWord(PrintWords &out, const T &value) {
         "printf: TRaX has no double; pass a float (add the 'f' suffix "
         "to literals)");
   } else if constexpr (__is_integral(U) || __is_enum(U)) {
+#ifndef TRAX_HOST // (host size_t and long are 64-bit; TRaX's are 32-bit)
+    static_assert(sizeof(U) <= 4, "printf: a 64-bit integer does not fit a print word; cast it "
+                                  "to int or unsigned");
+#endif
     out.words[out.count] = static_cast<unsigned>(value);
   } else if constexpr (__is_pointer(__decay(U)) || __is_array(U)) {
 #ifdef TRAX_HOST
