@@ -86,6 +86,8 @@ TD_IMM_OPERAND = {"I": "simm14", "ISH": "uimm5", "IL": "simm14", "S": "simm14",
 TD_HIDDEN_STATE = {"rand", "clock"}
 # gread only reads its global register (it stays ordered: it has side effects).
 TD_NO_STORE = {"gread"}
+# Cheap, operand-only results the register allocator may recompute instead of spilling.
+TD_REMATERIALIZABLE = {"addi", "lui", "ori", "xori", "andi", "threadid", "coreid", "l2id"}
 # print reads its format string and argument words from the local store.
 TD_READS_LOCAL = {"print"}
 
@@ -151,6 +153,8 @@ def emit_td(rows):
         props.append(f"mayLoad = {int(load)}")
         props.append(f"mayStore = {int(store)}")
         props.append(f"hasSideEffects = {int(side)}")
+        if mn in TD_REMATERIALIZABLE:
+            props.append("isReMaterializable = 1")
         if "branch" in fl:
             props.append("isBranch = 1, isTerminator = 1")
         if "terminator" in fl:

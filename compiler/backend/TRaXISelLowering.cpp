@@ -296,6 +296,27 @@ SDValue TRaXTargetLowering::lowerSELECT(SDValue Op, SelectionDAG &DAG) const {
                          DAG.getTargetConstant(Opc, DL, MVT::i32), TrueV, FalseV);
   }
   SDValue Zero = DAG.getConstant(0, DL, MVT::i32);
+  // An unordered FP compare is the negation of an ordered one TRaX has: branch on
+  // the ordered compare being false instead of computing the negation.
+  if (Cond.getOpcode() == ISD::SETCC &&
+      Cond.getOperand(0).getValueType() == MVT::f32) {
+    auto CC = cast<CondCodeSDNode>(Cond.getOperand(2))->get();
+    ISD::CondCode Inv = ISD::getSetCCInverse(CC, MVT::f32);
+    if (Inv == ISD::SETOLT || Inv == ISD::SETOLE || Inv == ISD::SETOEQ ||
+        Inv == ISD::SETOGT || Inv == ISD::SETOGE) {
+      SDValue Ordered = DAG.getSetCC(DL, MVT::i32, Cond.getOperand(0),
+                                     Cond.getOperand(1), Inv);
+      return DAG.getNode(TRaXISD::SELECT_CC, DL, VT, Ordered, Zero,
+                         DAG.getTargetConstant(TRaX::BEQ, DL, MVT::i32), TrueV,
+                         FalseV);
+    }
+  }
+  // select (xor b, 1) where b is 0 or 1 (a negated FP compare): branch on b == 0.
+  if (Cond.getOpcode() == ISD::XOR && isOneConstant(Cond.getOperand(1)) &&
+      DAG.MaskedValueIsZero(Cond.getOperand(0), APInt::getHighBitsSet(32, 31)))
+    return DAG.getNode(TRaXISD::SELECT_CC, DL, VT, Cond.getOperand(0), Zero,
+                       DAG.getTargetConstant(TRaX::BEQ, DL, MVT::i32), TrueV,
+                       FalseV);
   return DAG.getNode(TRaXISD::SELECT_CC, DL, VT, Cond, Zero,
                      DAG.getTargetConstant(TRaX::BNE, DL, MVT::i32), TrueV,
                      FalseV);

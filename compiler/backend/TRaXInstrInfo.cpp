@@ -86,7 +86,9 @@ bool TRaXInstrInfo::isAsCheapAsAMove(const MachineInstr &MI) const {
   case TRaX::ADDI:
   case TRaX::ORI:
   case TRaX::XORI:
-    return MI.getOperand(1).isReg() && MI.getOperand(1).getReg() == TRaX::R0;
+    // A constant, a copy, or a frame address.
+    return (MI.getOperand(1).isReg() && MI.getOperand(1).getReg() == TRaX::R0) ||
+           (MI.getOperand(2).isImm() && MI.getOperand(2).getImm() == 0);
   case TRaX::LUI:
     return true;
   default:

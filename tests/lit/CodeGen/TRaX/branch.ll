@@ -217,3 +217,17 @@ c3: ret i32 43
 c4: ret i32 54
 d: ret i32 0
 }
+; An unordered compare TRaX lacks becomes a branch on the ordered one being false.
+define float @select_uge(float %a, float %b) {
+; CHECK-LABEL: select_uge:
+; CHECK-NEXT: # %bb.0:
+; CHECK-NEXT: flt t0, a0, zero
+; CHECK-NEXT: beq t0, zero, .LBB10_2
+; CHECK-NEXT: # %bb.1:
+; CHECK-NEXT: addi a0, a1, 0
+; CHECK-NEXT: .LBB10_2:
+; CHECK-NEXT: jalr zero, ra, 0
+  %c = fcmp uge float %a, 0.0
+  %r = select i1 %c, float %a, float %b
+  ret float %r
+}

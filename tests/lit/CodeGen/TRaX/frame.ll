@@ -45,6 +45,7 @@ define void @huge_frame() {
 ; CHECK-NEXT: addi t0, t0, 560
 ; CHECK-NEXT: add sp, sp, t0
 ; CHECK-NEXT: lui t0, 5
+; CHECK-NEXT: addi a0, sp, 8
 ; CHECK-NEXT: addi t0, t0, 3532
 ; CHECK-NEXT: add t0, t0, sp
 ; CHECK-NEXT: sw ra, 0(t0) # 4-byte Folded Spill
@@ -53,7 +54,6 @@ define void @huge_frame() {
 ; CHECK-NEXT: add t0, t0, sp
 ; CHECK-NEXT: sw s0, 0(t0) # 4-byte Folded Spill
 ; CHECK-NEXT: addi s0, sp, 8
-; CHECK-NEXT: addi a0, s0, 0
 ; CHECK-NEXT: jal ra, use
 ; CHECK-NEXT: lui t0, 4
 ; CHECK-NEXT: addi t1, zero, 7
