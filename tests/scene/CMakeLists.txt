@@ -57,3 +57,37 @@ if(TARGET trax-sim AND TARGET trax-mkdemo)
   set_tests_properties(scene.trax-sim.bad-model PROPERTIES PASS_REGULAR_EXPRESSION
     "bad-face.obj:3: vertex index 3 is out of range.*exit status 2")
 endif()
+
+# Layout compatibility seen from a TRaX program: programs/layout_walk.cpp, built with trax-cc,
+# prints every header slot and structure of the Cornell box; check_layout_walk.py compares it
+# with values it works out itself from the scene files. Run on trax-sim and as the --host
+# build, whose outputs must also be identical.
+if(TARGET trax-cc AND TARGET trax_host AND EXISTS ${TRAX_SHARED_DIR}/scenes/cornell)
+  include(${CMAKE_SOURCE_DIR}/cmake/TRaXFunctions.cmake)
+  set(TRAX_CC $<TARGET_FILE:trax-cc>)
+  set(TRAX_CC_DEPENDS trax-cc trax_runtime trax_host)
+  set(walk_no_trax NO_TRAX)
+  if(TARGET TRaX AND TARGET trax-ld AND TARGET trax-sim)
+    list(APPEND TRAX_CC_DEPENDS TRaX trax-ld)
+    set(walk_no_trax)
+  endif()
+  trax_add_executable(scene_layout_walk SOURCES programs/layout_walk.cpp HOST ${walk_no_trax})
+  set(cornell ${TRAX_SHARED_DIR}/scenes/cornell)
+  set(scene_args --tms 1 --tps 1 --width 8 --height 4 --model ${cornell}/CornellBox.obj
+    --view-file ${cornell}/cornell.view --light-file ${cornell}/cornell.light)
+  string(JOIN " " scene_args ${scene_args})
+  set(check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layout_walk.py
+    --scene ${cornell} --width 8 --height 4)
+  string(JOIN " " check ${check})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/layout-walk)
+  add_test(NAME scene.layout-walk.host
+    COMMAND sh -c "$<TARGET_PROPERTY:scene_layout_walk-host,TRAX_OUTPUT> ${scene_args} \\
+      > ${out}.host.txt && ${check} --output ${out}.host.txt")
+  if(NOT walk_no_trax)
+    add_test(NAME scene.layout-walk.trax-sim
+      COMMAND sh -c "$<TARGET_FILE:trax-sim> $<TARGET_PROPERTY:scene_layout_walk,TRAX_OUTPUT> \\
+        ${scene_args} -q > ${out}.sim.txt && ${check} --output ${out}.sim.txt && \\
+        $<TARGET_PROPERTY:scene_layout_walk-host,TRAX_OUTPUT> ${scene_args} > ${out}.cmp.txt \\
+        && cmp ${out}.sim.txt ${out}.cmp.txt")
+  endif()
+endif()
