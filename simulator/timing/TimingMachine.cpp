@@ -87,6 +87,13 @@ struct Tm {
   std::vector<uint64_t> wake;
   std::vector<WaitFor> waiting;
   std::array<uint64_t, NumUnits> unitWaiters{}; // TPs (below 64) waiting for each unit
+  // With at most 64 TPs, a timing wheel indexes `wake`: slot[c & 63] holds the TPs waking in
+  // cycle c for c in [base, base + 64), `occupied` its non-empty slots, `far` the TPs waking
+  // later (farMin the earliest of them). TPs being visited or blocked (Never) are in none.
+  bool wheel = false;
+  uint64_t base = 0;
+  std::array<uint64_t, 64> slot{};
+  uint64_t occupied = 0, far = 0, farMin = ~0ull;
   uint64_t nextWake = 0;
   TmStats stats;
   CacheTags l1;
@@ -103,6 +110,54 @@ struct Tm {
   uint32_t doneCount = 0; // halted or faulted TPs
   explicit Tm(const CacheConfig &c) : l1(c) {}
 };
+
+// Files TP p under tm.wake[p] (at or after tm.base) in the wheel; Never files it nowhere.
+inline void fileWake(Tm &tm, uint32_t p) {
+  const uint64_t w = tm.wake[p];
+  if (!tm.wheel || w == Never)
+    return;
+  const uint64_t bit = 1ull << p;
+  if (w < tm.base + 64) {
+    tm.slot[w & 63] |= bit;
+    tm.occupied |= 1ull << (w & 63);
+  } else {
+    tm.far |= bit;
+    tm.farMin = std::min(tm.farMin, w);
+  }
+}
+
+// Moves the wheel to cycle `now` (no TP wakes before it): far TPs that now fit move in.
+inline void advanceWheel(Tm &tm, uint64_t now) {
+  tm.base = now;
+  if (tm.far && tm.farMin < now + 64) {
+    uint64_t keep = 0, keepMin = ~0ull;
+    for (uint64_t b = tm.far; b; b &= b - 1) {
+      const uint32_t p = static_cast<uint32_t>(__builtin_ctzll(b));
+      const uint64_t w = tm.wake[p];
+      if (w < now + 64) {
+        tm.slot[w & 63] |= 1ull << p;
+        tm.occupied |= 1ull << (w & 63);
+      } else {
+        keep |= 1ull << p;
+        keepMin = std::min(keepMin, w);
+      }
+    }
+    tm.far = keep;
+    tm.farMin = keepMin;
+  }
+}
+
+// The earliest cycle after `now` at which a filed TP wakes (Never: none).
+inline uint64_t nextFiled(const Tm &tm, uint64_t now) {
+  uint64_t next = tm.far ? tm.farMin : Never;
+  if (tm.occupied) {
+    const unsigned shift = static_cast<unsigned>((now + 1) & 63);
+    const uint64_t rotated = shift ? (tm.occupied >> shift) | (tm.occupied << (64 - shift))
+                                   : tm.occupied;
+    next = std::min(next, now + 1 + static_cast<uint64_t>(__builtin_ctzll(rotated)));
+  }
+  return next;
+}
 
 } // namespace
 
@@ -207,6 +262,11 @@ TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &ch
     tm.index = m;
     tm.tps.resize(chip.tps);
     tm.wake.assign(chip.tps, 0);
+    tm.wheel = chip.tps <= 64;
+    if (tm.wheel) {
+      tm.slot[0] = chip.tps == 64 ? ~0ull : (1ull << chip.tps) - 1;
+      tm.occupied = 1;
+    }
     tm.waiting.assign(chip.tps, WaitFor{});
     for (uint32_t p = 0; p < chip.tps; ++p) {
       tm.tps[p].t = &threads_[size_t(m) * chip.tps + p];
@@ -465,10 +525,12 @@ inline uint8_t TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
     if ((w.kind == WaitFor::Unit && unitFull) ||
         (w.kind == WaitFor::Fetch && !unitFull && tm.fetchUsed[w.fetch] >= fetchesPerBank_)) {
       tm.wake[p] = now + 1;
+      fileWake(tm, p);
       return NoUnit;
     }
   }
   const uint8_t filled = attempt(tm, p, now);
+  fileWake(tm, p);
   const Tp &tp = tm.tps[p];
   const uint64_t bit = p < 64 ? 1ull << p : 0;
   if (w.kind == WaitFor::Unit)
@@ -502,14 +564,10 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
       // The awake TPs as a mask, visited in priority order. Once a unit is full for the
       // cycle, the TPs that wait for it are dropped from the rest of the cycle at once (they
       // stay awake for the next one): a unit-bound TM costs per issue, not per waiting TP.
-      uint64_t awake = 0;
-      for (uint32_t q = 0; q < n; ++q) {
-        const uint64_t w = tm.wake[q];
-        if (w <= now)
-          awake |= 1ull << q;
-        else
-          next = std::min(next, w);
-      }
+      advanceWheel(tm, now);
+      const uint64_t awake = tm.slot[now & 63];
+      tm.slot[now & 63] = 0;
+      tm.occupied &= ~(1ull << (now & 63));
       uint64_t skipped = 0;
       uint64_t pending[2] = {awake & (~0ull << first), awake & ((1ull << first) - 1)};
       for (unsigned half = 0; half < 2; ++half) {
@@ -517,7 +575,6 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
           const uint32_t p = static_cast<uint32_t>(__builtin_ctzll(pending[half]));
           pending[half] &= pending[half] - 1;
           const uint8_t filled = visit(tm, p, now);
-          next = std::min(next, tm.wake[p]);
           if (filled != NoUnit && tm.unitWaiters[filled]) {
             const uint64_t drop = tm.unitWaiters[filled];
             skipped |= (pending[0] | pending[1]) & drop;
@@ -526,11 +583,13 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
           }
         }
       }
-      if (skipped) {
+      if (skipped) { // they try again next cycle
         for (uint64_t b = skipped; b; b &= b - 1)
           tm.wake[__builtin_ctzll(b)] = now + 1;
-        next = std::min(next, now + 1);
+        tm.slot[(now + 1) & 63] |= skipped;
+        tm.occupied |= 1ull << ((now + 1) & 63);
       }
+      next = nextFiled(tm, now);
     } else {
       uint32_t p = first;
       for (uint32_t k = 0; k < n; ++k, p = p + 1 == n ? 0 : p + 1) {
@@ -542,6 +601,8 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
     now = next;
   }
   tm.nextWake = now;
+  if (tm.wheel)
+    advanceWheel(tm, end); // the serial phase files wake-ups at or after the epoch's end
 }
 
 // The serial phase, part 1: this epoch's L1 misses and stores reach the L2s and DRAM in
@@ -613,6 +674,7 @@ void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
       tp.ready[w.rd] = ready;
       if (tm.wake[w.tp] == Never && !tp.done && tp.stall != Stall::Sync) {
         tm.wake[w.tp] = ready;
+        fileWake(tm, w.tp);
         tm.nextWake = std::min(tm.nextWake, ready);
       }
     }
@@ -636,6 +698,7 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
   auto resume = [&](uint32_t m, uint32_t p, uint64_t at) {
     Tm &tm = tms_[m];
     tm.wake[p] = at;
+    fileWake(tm, p);
     tm.nextWake = std::min(tm.nextWake, at);
   };
   const uint32_t lat = config_.atomicLatency;
