@@ -199,25 +199,26 @@ private:
     return body(tbb::blocked_range<uint32_t>(begin, end), empty);
   }
 
-  int binOf(float c, float lo, float scale) const {
-    return std::clamp(static_cast<int>((c - lo) * scale), 0, bins_ - 1);
+  static int binOf(float c, float lo, float scale, int bins) {
+    return std::clamp(static_cast<int>((c - lo) * scale), 0, bins - 1);
   }
 
   // Min/max and counts are exact, so merging partial bins in any order gives
   // the same bins.
   void fillBins(uint32_t begin, uint32_t end, const RawBox &centres,
-                const float scale[3], Bins &out) const {
+                const float scale[3], int nodeBins, Bins &out) const {
     auto body = [&](uint32_t from, uint32_t to, Bins &bins) {
       for (uint32_t i = from; i < to; ++i) {
         const Prim &p = prims_[i];
         for (int axis = 0; axis < 3; ++axis) {
-          int b = binOf(p.centre[axis], centres.lo[axis], scale[axis]);
+          int b =
+              binOf(p.centre[axis], centres.lo[axis], scale[axis], nodeBins);
           bins.bounds[axis][b].extend(p.box);
           ++bins.counts[axis][b];
         }
       }
     };
-    out.reset(bins_);
+    out.reset(nodeBins);
     if (end - begin < kParallelBinning) {
       body(begin, end, out);
       return;
@@ -228,7 +229,7 @@ private:
       std::unique_ptr<Bins> bins;
       Partial(const Builder *s, const decltype(body) *f)
           : self(s), fill(f), bins(new Bins) {
-        bins->reset(s->bins_);
+        bins->reset(s->bins_); // large ranges use every bin
       }
       Partial(Partial &other, tbb::split) : Partial(other.self, other.fill) {}
       void operator()(const tbb::blocked_range<uint32_t> &r) {
@@ -248,19 +249,23 @@ private:
   }
 
   struct Split {
-    int axis = -1, bin = 0;
+    int axis = -1, bin = 0, bins = 0;
     float cost = 0;
     RawBox left, right;
   };
 
   Split findSplit(const BuildNode &node, const RawBox &centres) const {
+    // Small nodes need no more bins than primitives (at least 4): most nodes
+    // are small, and resetting and sweeping unused bins was most of their cost.
+    int nodeBins =
+        std::min(bins_, std::max(4, static_cast<int>(node.end - node.begin)));
     float scale[3];
     for (int axis = 0; axis < 3; ++axis) {
       float extent = centres.hi[axis] - centres.lo[axis];
-      scale[axis] = extent > 0 ? bins_ / extent : 0.f;
+      scale[axis] = extent > 0 ? nodeBins / extent : 0.f;
     }
     Bins bins;
-    fillBins(node.begin, node.end, centres, scale, bins);
+    fillBins(node.begin, node.end, centres, scale, nodeBins, bins);
     Split best;
     float area = node.bounds.area();
     for (int axis = 0; axis < 3; ++axis) {
@@ -272,7 +277,7 @@ private:
       RawBox box;
       box.reset();
       uint32_t count = 0;
-      for (int i = bins_ - 1; i > 0; --i) {
+      for (int i = nodeBins - 1; i > 0; --i) {
         box.extend(bins.bounds[axis][i]);
         count += bins.counts[axis][i];
         rightBox[i] = box;
@@ -281,7 +286,7 @@ private:
       }
       box.reset();
       count = 0;
-      for (int i = 1; i < bins_; ++i) { // split between bin i-1 and bin i
+      for (int i = 1; i < nodeBins; ++i) { // split between bins i-1 and i
         box.extend(bins.bounds[axis][i - 1]);
         count += bins.counts[axis][i - 1];
         if (count == 0 || rightCount[i] == 0)
@@ -291,7 +296,7 @@ private:
                          (count * box.area() + rightCount[i] * rightArea[i]) /
                          (area > 0 ? area : 1.f);
         if (best.axis < 0 || cost < best.cost)
-          best = {axis, i, cost, box, rightBox[i]};
+          best = {axis, i, nodeBins, cost, box, rightBox[i]};
       }
     }
     return best;
@@ -312,13 +317,13 @@ private:
     uint32_t middle;
     RawBox leftBounds, rightBounds;
     if (split.axis >= 0) {
-      int axis = split.axis, bin = split.bin;
+      int axis = split.axis, bin = split.bin, bins = split.bins;
       float lo = centres.lo[axis];
-      float scale = bins_ / (centres.hi[axis] - centres.lo[axis]);
+      float scale = bins / (centres.hi[axis] - centres.lo[axis]);
       middle = static_cast<uint32_t>(
           std::partition(prims_.begin() + node.begin, prims_.begin() + node.end,
                          [&](const Prim &p) {
-                           return binOf(p.centre[axis], lo, scale) < bin;
+                           return binOf(p.centre[axis], lo, scale, bins) < bin;
                          }) -
           prims_.begin());
       leftBounds = split.left;
