@@ -15,37 +15,58 @@ template <typename Done> void waitUntil(Done done) {
 
 EpochPool::EpochPool(unsigned workers) : workers_(workers ? workers : 1) {
   for (unsigned w = 1; w < workers_; ++w)
-    threads_.emplace_back([this, w] { workerLoop(w); });
+    threads_.emplace_back([this] { workerLoop(); });
 }
 
 EpochPool::~EpochPool() {
   stop_.store(true, std::memory_order_release);
-  generation_.fetch_add(1, std::memory_order_acq_rel);
   for (std::thread &t : threads_)
     t.join();
 }
 
-void EpochPool::run(const std::function<void(unsigned)> &job) {
-  if (workers_ == 1) {
-    job(0);
-    return;
+// Claims and runs items of `epoch` until none is left (or the epoch is over).
+void EpochPool::claim(uint64_t epoch) {
+  uint64_t t = ticket_.load(std::memory_order_acquire);
+  for (;;) {
+    if ((t >> 32) != epoch || (t & 0xffffffffu) >= count_.load(std::memory_order_relaxed))
+      return;
+    if (!ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel,
+                                       std::memory_order_acquire))
+      continue;
+    (*item_.load(std::memory_order_relaxed))(static_cast<uint32_t>(t & 0xffffffffu));
+    done_.fetch_add(1, std::memory_order_acq_rel);
+    t = ticket_.load(std::memory_order_acquire);
   }
-  job_ = &job;
-  remaining_.store(workers_ - 1, std::memory_order_relaxed);
-  generation_.fetch_add(1, std::memory_order_acq_rel);
-  job(0);
-  waitUntil([&] { return remaining_.load(std::memory_order_acquire) == 0; });
 }
 
-void EpochPool::workerLoop(unsigned w) {
+void EpochPool::run(uint32_t count, const std::function<void(uint32_t)> &item) {
+  if (workers_ == 1) {
+    for (uint32_t k = 0; k < count; ++k)
+      item(k);
+    return;
+  }
+  // The previous epoch is complete (done_ == its count), so nobody reads these now.
+  count_.store(count, std::memory_order_relaxed);
+  item_.store(&item, std::memory_order_relaxed);
+  done_.store(0, std::memory_order_relaxed);
+  ++epoch_;
+  ticket_.store(epoch_ << 32, std::memory_order_release);
+  claim(epoch_);
+  waitUntil([&] { return done_.load(std::memory_order_acquire) == count; });
+}
+
+void EpochPool::workerLoop() {
   uint64_t seen = 0;
   for (;;) {
-    waitUntil([&] { return generation_.load(std::memory_order_acquire) != seen; });
-    seen = generation_.load(std::memory_order_acquire);
+    uint64_t epoch = 0;
+    waitUntil([&] {
+      epoch = ticket_.load(std::memory_order_acquire) >> 32;
+      return epoch != seen || stop_.load(std::memory_order_acquire);
+    });
     if (stop_.load(std::memory_order_acquire))
       return;
-    (*job_)(w);
-    remaining_.fetch_sub(1, std::memory_order_acq_rel);
+    seen = epoch;
+    claim(epoch);
   }
 }
 

@@ -826,17 +826,10 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink, const TimingO
   workers = std::min<unsigned>(workers, static_cast<unsigned>(tms_.size()));
   EpochPool pool(workers);
   std::vector<uint32_t> active;
-  std::atomic<uint32_t> nextActive{0};
   uint64_t epochStart = 0, epochEnd = 0, epochs = 0;
-  auto job = [&](unsigned) {
-    for (;;) {
-      const uint32_t k = nextActive.fetch_add(1, std::memory_order_relaxed);
-      if (k >= active.size())
-        return;
-      runTm(tms_[active[k]], epochStart, epochEnd);
-    }
+  const std::function<void(uint32_t)> runActive = [&](uint32_t k) {
+    runTm(tms_[active[k]], epochStart, epochEnd);
   };
-  std::function<void(unsigned)> jobFn = job;
   auto lastProgress = startTime;
   bool stopped = false;
 
@@ -856,8 +849,7 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink, const TimingO
     for (const Tm &tm : tms_)
       if (tm.nextWake < epochEnd)
         active.push_back(tm.index);
-    nextActive.store(0, std::memory_order_relaxed);
-    pool.run(jobFn);
+    pool.run(static_cast<uint32_t>(active.size()), runActive);
     ++epochs;
 
     std::optional<sim::FaultReport> fault;

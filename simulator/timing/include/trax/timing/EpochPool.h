@@ -1,6 +1,7 @@
-// Runs one job on N host threads (the caller is worker 0) and waits for all of them: the
-// parallel step of each epoch. Workers spin briefly, then yield, so a loaded host (or more
-// workers than cores) does not stall everyone.
+// Runs the items of one epoch (the TMs to simulate) on N host threads, the caller included,
+// and returns when every item is done. Items are claimed one at a time, so a host thread that
+// is descheduled (a loaded host) only means the others do its share: the caller never waits
+// for a thread that has nothing left to do. Idle workers spin briefly, then yield.
 #pragma once
 
 #include <atomic>
@@ -19,17 +20,21 @@ public:
   EpochPool &operator=(const EpochPool &) = delete;
 
   unsigned workers() const { return workers_; }
-  // Calls job(w) for every worker w in [0, workers) concurrently; returns when all are done.
-  void run(const std::function<void(unsigned)> &job);
+  // Calls item(k) once for every k in [0, count), concurrently; returns when all are done.
+  void run(uint32_t count, const std::function<void(uint32_t)> &item);
 
 private:
-  void workerLoop(unsigned w);
+  void claim(uint64_t epoch);
+  void workerLoop();
 
   unsigned workers_;
-  const std::function<void(unsigned)> *job_ = nullptr;
-  std::atomic<uint64_t> generation_{0};
-  std::atomic<unsigned> remaining_{0};
+  // The epoch number (high 32 bits) and the next unclaimed item (low 32 bits).
+  std::atomic<uint64_t> ticket_{0};
+  std::atomic<uint32_t> count_{0};
+  std::atomic<const std::function<void(uint32_t)> *> item_{nullptr};
+  std::atomic<uint32_t> done_{0};
   std::atomic<bool> stop_{false};
+  uint64_t epoch_ = 0;
   std::vector<std::thread> threads_;
 };
 
