@@ -41,6 +41,7 @@ enum class Stall : uint8_t { None, Dependence, Memory, BankConflict, Unit, Fetch
 
 struct Tp {
   ThreadState *t = nullptr;
+  uint32_t pc = 0; // t->pc, mirrored so that a failed issue attempt does not touch *t
   uint32_t fetchBase = 0; // this TP's instruction cache's first bank in Tm::fetchUsed
   uint64_t stallSince = 0;
   Stall stall = Stall::None;
@@ -270,6 +271,7 @@ TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &ch
     tm.waiting.assign(chip.tps, WaitFor{});
     for (uint32_t p = 0; p < chip.tps; ++p) {
       tm.tps[p].t = &threads_[size_t(m) * chip.tps + p];
+      tm.tps[p].pc = tm.tps[p].t->pc;
       tm.tps[p].fetchBase = (p % config_.icache.count) * config_.icache.banks;
     }
     tm.l1BankLine.assign(l1.banks, 0);
@@ -328,7 +330,7 @@ inline uint8_t TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   uint64_t &wake = tm.wake[p];
   ThreadState &t = *tp.t;
   TmStats &s = tm.stats;
-  const uint32_t pc = t.pc;
+  const uint32_t pc = tp.pc;
   const TimingInsn &ti = insns_[pc];
   const InstructionCacheConfig &ic = config_.icache;
   uint8_t &fetch = tm.fetchUsed[tp.fetchBase + ti.fetchBank];
@@ -410,6 +412,7 @@ inline uint8_t TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   if (ti.pooled && ++tm.unitUsed[ti.unit] == unitCount_[ti.unit])
     filled = ti.unit;
   const StepResult r = sim::step(t, ctx_, false);
+  tp.pc = t.pc;
   ++s.issued;
   if (d.op < isa::NumOps) {
     ++s.byOp[d.op];
@@ -536,7 +539,7 @@ inline uint8_t TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
   if (w.kind == WaitFor::Unit)
     tm.unitWaiters[w.unit] &= ~bit;
   if (tp.stall == Stall::Fetch || tp.stall == Stall::Unit) {
-    const TimingInsn &ti = insns_[tp.t->pc];
+    const TimingInsn &ti = insns_[tp.pc];
     w.fetch = static_cast<uint16_t>(tp.fetchBase + ti.fetchBank);
     w.unit = ti.unit;
     w.pooled = ti.pooled;
@@ -697,6 +700,7 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
   });
   auto resume = [&](uint32_t m, uint32_t p, uint64_t at) {
     Tm &tm = tms_[m];
+    tm.tps[p].pc = tm.tps[p].t->pc; // sync resolution moved it
     tm.wake[p] = at;
     fileWake(tm, p);
     tm.nextWake = std::min(tm.nextWake, at);
