@@ -5,7 +5,7 @@
 start:
   j done
   beq a0, a1, far
-# CHECK: fixup-range.s:[[@LINE-1]]:3: error: branch target out of range (10001 instructions; 14-bit signed field)
+# CHECK: fixup-range.s:[[@LINE-1]]:3: error: branch target out of range (10002 instructions; 14-bit signed field)
   beq a0, a1, start
   .space 40000
 far:
