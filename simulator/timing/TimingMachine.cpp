@@ -22,6 +22,13 @@ using sim::ThreadStatus;
 constexpr uint64_t Never = NotYetKnown;
 constexpr unsigned RegisterSlots = sim::NumRegisterSlots;
 constexpr uint8_t NoUnit = 0xff;
+constexpr uint16_t NoFetchSlot = 0xffff;
+
+// What an issue used up for the rest of its cycle: a unit, a fetch slot (or none).
+struct Filled {
+  uint8_t unit = NoUnit;
+  uint16_t fetch = NoFetchSlot;
+};
 
 // What the issue logic needs to know of each decoded record, computed once.
 enum class Kind : uint8_t { Plain, Control, LoadGlobal, StoreGlobal, Clock };
@@ -88,6 +95,7 @@ struct Tm {
   std::vector<uint64_t> wake;
   std::vector<WaitFor> waiting;
   std::array<uint64_t, NumUnits> unitWaiters{}; // TPs (below 64) waiting for each unit
+  std::vector<uint64_t> fetchWaiters;           // and for each fetch slot
   // With at most 64 TPs, a timing wheel indexes `wake`: slot[c & 63] holds the TPs waking in
   // cycle c for c in [base, base + 64), `occupied` its non-empty slots, `far` the TPs waking
   // later (farMin the earliest of them). TPs being visited or blocked (Never) are in none.
@@ -169,9 +177,9 @@ struct TimingMachine::Impl {
   TimingResult run(const sim::OutputSink &sink, const TimingOptions &options);
 
   void runTm(Tm &tm, uint64_t start, uint64_t end);
-  // Both return the unit the TP's issue filled for this cycle, or NoUnit.
-  inline uint8_t attempt(Tm &tm, uint32_t p, uint64_t now);
-  inline uint8_t visit(Tm &tm, uint32_t p, uint64_t now);
+  // Both return what the TP's issue filled for this cycle.
+  inline Filled attempt(Tm &tm, uint32_t p, uint64_t now);
+  inline Filled visit(Tm &tm, uint32_t p, uint64_t now);
   void charge(Tp &tp, uint64_t now, TmStats &s);
   void resolveMemory(uint64_t epochEnd);
   void resolveSync(std::optional<sim::FaultReport> &fault);
@@ -276,6 +284,7 @@ TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &ch
     }
     tm.l1BankLine.assign(l1.banks, 0);
     tm.fetchUsed.assign(size_t(config_.icache.count) * config_.icache.banks, 0);
+    tm.fetchWaiters.assign(tm.fetchUsed.size(), 0);
   }
   tmsPerL2_ = (chip.tms + chip.numL2s - 1) / chip.numL2s;
   for (uint32_t k = 0; k < chip.numL2s; ++k) {
@@ -325,7 +334,7 @@ void TimingMachine::Impl::finishThread(Tm &tm, uint32_t p, uint64_t cycle) {
 
 // One issue attempt of TP p in cycle `now`: the in-order, single-issue pipeline's checks in
 // order (operands, instruction fetch, functional unit, L1 bank), then execution.
-inline uint8_t TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
+inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   Tp &tp = tm.tps[p];
   uint64_t &wake = tm.wake[p];
   ThreadState &t = *tp.t;
@@ -337,28 +346,13 @@ inline uint8_t TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
 
   // Fast path for a TP that already waits for a unit or a fetch slot: its operands stay ready,
   // so only those two checks can change; the stall keeps running (charged when it ends).
-  uint8_t filled = NoUnit;
+  Filled filled;
   const bool unitFull = ti.pooled && tm.unitUsed[ti.unit] >= unitCount_[ti.unit];
-  if (tp.stall == Stall::Fetch || tp.stall == Stall::Unit) {
-    if (unitFull) {
-      if (tp.stall != Stall::Unit) {
-        charge(tp, now, s);
-        tp.stall = Stall::Unit;
-        tp.stallDetail = ti.unit;
-        tp.stallSince = now;
-      }
-      wake = now + 1;
-      return filled;
-    }
-    if (fetch >= ic.fetchesPerBank) {
-      if (tp.stall != Stall::Fetch) {
-        charge(tp, now, s);
-        tp.stall = Stall::Fetch;
-        tp.stallSince = now;
-      }
-      wake = now + 1;
-      return filled;
-    }
+  // A TP stalled on a unit or a fetch slot stays charged to it while it is taken.
+  if ((tp.stall == Stall::Unit && unitFull) ||
+      (tp.stall == Stall::Fetch && fetch >= ic.fetchesPerBank)) {
+    wake = now + 1;
+    return filled;
   }
   charge(tp, now, s);
 
@@ -408,9 +402,10 @@ inline uint8_t TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   }
 
   // Issue.
-  ++fetch;
+  if (++fetch == ic.fetchesPerBank)
+    filled.fetch = static_cast<uint16_t>(tp.fetchBase + ti.fetchBank);
   if (ti.pooled && ++tm.unitUsed[ti.unit] == unitCount_[ti.unit])
-    filled = ti.unit;
+    filled.unit = ti.unit;
   const StepResult r = sim::step(t, ctx_, false);
   tp.pc = t.pc;
   ++s.issued;
@@ -521,23 +516,22 @@ inline uint8_t TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
 // One TP's turn in cycle `now`: a TP that waits for a unit or fetch slot that is still taken
 // keeps waiting, decided from its compact wait record without touching its state; else a full
 // issue attempt. Keeps the wait record and the TM's per-unit waiter masks up to date.
-inline uint8_t TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
+inline Filled TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
   WaitFor &w = tm.waiting[p];
-  if (w.kind != WaitFor::None) {
-    const bool unitFull = w.pooled && tm.unitUsed[w.unit] >= unitCount_[w.unit];
-    if ((w.kind == WaitFor::Unit && unitFull) ||
-        (w.kind == WaitFor::Fetch && !unitFull && tm.fetchUsed[w.fetch] >= fetchesPerBank_)) {
-      tm.wake[p] = now + 1;
-      fileWake(tm, p);
-      return NoUnit;
-    }
+  if ((w.kind == WaitFor::Unit && tm.unitUsed[w.unit] >= unitCount_[w.unit]) ||
+      (w.kind == WaitFor::Fetch && tm.fetchUsed[w.fetch] >= fetchesPerBank_)) {
+    tm.wake[p] = now + 1;
+    fileWake(tm, p);
+    return {};
   }
-  const uint8_t filled = attempt(tm, p, now);
+  const Filled filled = attempt(tm, p, now);
   fileWake(tm, p);
   const Tp &tp = tm.tps[p];
   const uint64_t bit = p < 64 ? 1ull << p : 0;
   if (w.kind == WaitFor::Unit)
     tm.unitWaiters[w.unit] &= ~bit;
+  else if (w.kind == WaitFor::Fetch)
+    tm.fetchWaiters[w.fetch] &= ~bit;
   if (tp.stall == Stall::Fetch || tp.stall == Stall::Unit) {
     const TimingInsn &ti = insns_[tp.pc];
     w.fetch = static_cast<uint16_t>(tp.fetchBase + ti.fetchBank);
@@ -546,6 +540,8 @@ inline uint8_t TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
     w.kind = tp.stall == Stall::Fetch ? WaitFor::Fetch : WaitFor::Unit;
     if (w.kind == WaitFor::Unit)
       tm.unitWaiters[w.unit] |= bit;
+    else
+      tm.fetchWaiters[w.fetch] |= bit;
   } else {
     w.kind = WaitFor::None;
   }
@@ -577,9 +573,13 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
         while (pending[half]) {
           const uint32_t p = static_cast<uint32_t>(__builtin_ctzll(pending[half]));
           pending[half] &= pending[half] - 1;
-          const uint8_t filled = visit(tm, p, now);
-          if (filled != NoUnit && tm.unitWaiters[filled]) {
-            const uint64_t drop = tm.unitWaiters[filled];
+          const Filled filled = visit(tm, p, now);
+          uint64_t drop = 0;
+          if (filled.unit != NoUnit)
+            drop |= tm.unitWaiters[filled.unit];
+          if (filled.fetch != NoFetchSlot)
+            drop |= tm.fetchWaiters[filled.fetch];
+          if (drop) {
             skipped |= (pending[0] | pending[1]) & drop;
             pending[0] &= ~drop;
             pending[1] &= ~drop;
