@@ -812,9 +812,30 @@ sim::FaultReport TimingMachine::Impl::report(const ThreadState &t, sim::FaultKin
   char addr[32];
   std::snprintf(addr, sizeof addr, "0x%08x", address);
   std::string what = sim::faultKindName(kind);
-  if (kind != sim::FaultKind::Deadlock && kind != sim::FaultKind::InstructionLimit &&
-      kind != sim::FaultKind::PrintError)
-    what += std::string(" (address/value ") + addr + ")";
+  switch (kind) {
+  case sim::FaultKind::LocalOutOfRange:
+  case sim::FaultKind::LocalMisaligned:
+    what += std::string(" at local address ") + addr + " (the local store has " +
+            std::to_string(chip_.localStoreSize) + " bytes; accesses are naturally aligned)";
+    break;
+  case sim::FaultKind::GlobalOutOfRange:
+    what += std::string(" at word address ") + addr + " (global memory has " +
+            std::to_string(chip_.globalWords) + " words)";
+    break;
+  case sim::FaultKind::StackOverflow:
+    what += std::string(": sp = ") + addr;
+    break;
+  case sim::FaultKind::JumpOutsideText:
+    what += std::string(": target ") + addr;
+    break;
+  case sim::FaultKind::BadGlobalRegister:
+  case sim::FaultKind::SemaphoreNotHeld:
+    what += ": " + std::to_string(address) + " (--num-globals is " +
+            std::to_string(chip_.numGlobals) + ")";
+    break;
+  default:
+    break;
+  }
   if (!detail.empty())
     what += "; " + detail;
   r.message = "fault in " + std::string(where) + r.instruction + "`: " + what;
