@@ -1,7 +1,7 @@
 # The TRaX runtime: trax.hpp (header-only API), the runtime bitcode that trax-cc links into
 # every program (libtrax_rt.bc: start-up code, memcpy/memset, math), and the --host runtime
 # (libtrax_host.so) that `trax-cc --host` programs link.
-set(trax_runtime_sources lib/start.cpp lib/memory.cpp lib/math.cpp)
+set(trax_runtime_sources lib/start.cpp lib/memory.cpp lib/math.cpp lib/int64.cpp)
 file(GLOB_RECURSE trax_runtime_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/*)
 
 # Bitcode, compiled by trax-cc itself (the same rules and target as user code).

@@ -1,5 +1,6 @@
 #include "WholeProgram.h"
 
+#include <llvm/ADT/StringSwitch.h>
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IRReader/IRReader.h>
@@ -14,11 +15,14 @@ namespace trax::driver {
 
 namespace {
 
-// Called by the backend for large memory operations, so they must survive
-// internalisation.
+// Called by the backend after optimisation (large memory operations, 64-bit
+// shifts and division), so they must survive internalisation.
 bool isRuntimeEntry(llvm::StringRef name) {
-  return name == "_start" || name == "memcpy" || name == "memset" ||
-         name == "memmove";
+  return llvm::StringSwitch<bool>(name)
+      .Cases("_start", "memcpy", "memset", "memmove", true)
+      .Cases("__ashldi3", "__lshrdi3", "__ashrdi3", "__muldi3", true)
+      .Cases("__divdi3", "__udivdi3", "__moddi3", "__umoddi3", true)
+      .Default(false);
 }
 
 // Every thread has its own copy of the globals, so every thread runs the
