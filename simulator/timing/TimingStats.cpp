@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 #include <numeric>
 
 namespace trax::timing {
@@ -46,6 +47,37 @@ uint64_t dramReads(const TimingStats &s) {
   return r;
 }
 double ratio(double a, double b) { return b ? a / b : 0; }
+
+// Area (mm^2) and energy (J) per block from the configuration's optional simtrax columns:
+// a unit's area counts once per unit per TM; its energy is power x one cycle per issue (an
+// access, for the caches).
+struct Block {
+  std::string name;
+  double areaMm2 = 0, energyJ = 0;
+};
+std::vector<Block> areaEnergy(const TimingStats &s, const TimingConfig &c) {
+  std::vector<Block> blocks;
+  const double cycleSeconds = 1e-9 / s.clockGHz;
+  for (unsigned u = 0; u < NumUnits; ++u) {
+    const UnitConfig &uc = c.units[u];
+    if (uc.areaUm2 == 0 && uc.powerMw == 0)
+      continue;
+    blocks.push_back({isa::unitName(static_cast<isa::Unit>(u)),
+                      uc.areaUm2 * 1e-6 * uc.count * s.tms,
+                      uc.powerMw * 1e-3 * cycleSeconds * double(s.total.unitIssues[u])});
+  }
+  uint64_t l2Accesses = 0;
+  for (const CacheStats &l2 : s.l2)
+    l2Accesses += l2.accesses + l2.stores;
+  if (c.l1.enabled && (c.l1.areaUm2 || c.l1.powerMw))
+    blocks.push_back({"L1", c.l1.areaUm2 * 1e-6 * s.tms,
+                      c.l1.powerMw * 1e-3 * cycleSeconds *
+                          double(s.total.l1.accesses + s.total.l1.stores)});
+  if (c.l2.enabled && (c.l2.areaUm2 || c.l2.powerMw))
+    blocks.push_back({"L2", c.l2.areaUm2 * 1e-6 * double(s.l2.size()),
+                      c.l2.powerMw * 1e-3 * cycleSeconds * double(l2Accesses)});
+  return blocks;
+}
 
 } // namespace
 
@@ -142,6 +174,17 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
   line("timing: atomics %llu (%llu cycles queued), barriers %llu\n",
        (unsigned long long)s.atomics, (unsigned long long)s.atomicQueueCycles,
        (unsigned long long)s.barriers);
+  const std::vector<Block> blocks = areaEnergy(s, config);
+  if (!blocks.empty()) {
+    double area = 0, energy = 0;
+    out += "timing: area mm2 / energy J (configuration columns):";
+    for (const Block &b : blocks) {
+      line(" %s %.3f/%.3g", b.name.c_str(), b.areaMm2, b.energyJ);
+      area += b.areaMm2;
+      energy += b.energyJ;
+    }
+    line("; total %.3f mm2, %.3g J, %.3g W\n", area, energy, s.cycles ? energy / s.seconds() : 0);
+  }
   line("timing: host: %.3f s, %.2f M instructions/s, %u threads, %llu epochs of <= %u cycles\n",
        s.hostSeconds, ratio(s.total.issued, s.hostSeconds) / 1e6, s.hostThreads,
        (unsigned long long)s.epochs, s.lookahead);
@@ -232,6 +275,10 @@ nlohmann::json timingStatsJson(const TimingStats &s, const TimingConfig &config)
                          {"l2_from_dram", s.l2FromDramGBps()}};
   j["atomics"] = {{"operations", s.atomics}, {"queued_cycles", s.atomicQueueCycles}};
   j["barriers"] = s.barriers;
+  nlohmann::json blocks = nlohmann::json::object();
+  for (const Block &b : areaEnergy(s, config))
+    blocks[b.name] = {{"area_mm2", b.areaMm2}, {"energy_j", b.energyJ}};
+  j["area_energy"] = blocks;
   j["host"] = {{"seconds", s.hostSeconds},
                {"threads", s.hostThreads},
                {"epochs", s.epochs},

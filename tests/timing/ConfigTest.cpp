@@ -1,5 +1,6 @@
 // The configuration reader: simtrax's format, TRaX's extra keywords, and clear errors.
 #include "trax/timing/TimingConfig.h"
+#include "trax/timing/TimingStats.h"
 
 #include <gtest/gtest.h>
 
@@ -139,6 +140,26 @@ TEST(TimingConfig, ShippedDefaultFileIsTheBuiltInDefault) {
   EXPECT_NO_THROW(loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) + "/configs/course.config"));
   EXPECT_TRUE(loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) + "/configs/flat-memory.config")
                   .dram.flat);
+}
+
+TEST(TimingConfig, AreaAndEnergyFromTheColumns) {
+  TimingConfig c;
+  parseTimingConfig("FPADD 2 2 3000 0.5\nL1 1 8192 4 4 1500000 10\n", "a.config", c);
+  TimingStats s;
+  s.tms = 4;
+  s.tps = 1;
+  s.cycles = 1000;
+  s.total.unitIssues[static_cast<unsigned>(Unit::FPADD)] = 100;
+  s.total.l1.accesses = 50;
+  s.l2.resize(1);
+  const nlohmann::json j = timingStatsJson(s, c)["area_energy"];
+  // FPADD: 3000 um2 x 2 units x 4 TMs = 0.024 mm2; 100 issues x 0.5 mW x 1 ns = 5e-11 J.
+  EXPECT_DOUBLE_EQ(j["FPADD"]["area_mm2"].get<double>(), 0.024);
+  EXPECT_DOUBLE_EQ(j["FPADD"]["energy_j"].get<double>(), 5e-11);
+  // L1: 1.5 mm2 x 4 TMs; 50 accesses x 10 mW x 1 ns.
+  EXPECT_DOUBLE_EQ(j["L1"]["area_mm2"].get<double>(), 6.0);
+  EXPECT_DOUBLE_EQ(j["L1"]["energy_j"].get<double>(), 5e-10);
+  EXPECT_FALSE(j.contains("FPMUL")); // no columns: no estimate
 }
 
 TEST(TimingConfig, MissingFile) {
