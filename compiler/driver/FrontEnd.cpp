@@ -62,13 +62,22 @@ private:
   SourceFacts &facts_;
 };
 
+// C sources get C17 unless a C standard was asked for (the default, C++20, is
+// C++ only).
+std::string languageStandard(const Options &o, const std::string &path) {
+  bool isC = llvm::StringRef(path).ends_with(".c");
+  bool cxxStandard = llvm::StringRef(o.standard).contains("++");
+  return isC && cxxStandard ? "c17" : o.standard;
+}
+
 std::vector<std::string> clangArguments(const Options &o, const Toolchain &t,
                                         const std::string &path) {
   std::vector<std::string> args = {
       t.clangExecutable, "--target=riscv32-unknown-elf", "-march=rv32imaf",
       "-mabi=ilp32f", "-ffreestanding", "-fno-exceptions", "-fno-rtti",
       "-fno-math-errno", "-fno-threadsafe-statics", "-fno-use-cxa-atexit",
-      "-nostdinc++", "-msmall-data-limit=0", "-std=" + o.standard,
+      "-nostdinc++", "-msmall-data-limit=0",
+      "-std=" + languageStandard(o, path),
       // Without FMA every multiply and add rounds separately, as on --host.
       o.fma ? "-ffp-contract=on" : "-ffp-contract=off",
       "-O" + std::to_string(o.optLevel), "-Xclang", "-disable-llvm-passes",
