@@ -178,7 +178,8 @@ Machine::Machine(const Program &program, const ChipConfig &config,
         throw ConfigError(program.name + ": data segment at local address " +
                           hex8(d.vaddr) + " does not fit a local store of " +
                           std::to_string(c.localStoreSize) + " bytes");
-      std::memcpy(t.local + d.vaddr, d.bytes.data(), d.bytes.size());
+      if (!d.bytes.empty()) // a bss-only segment has no bytes (and no data pointer)
+        std::memcpy(t.local + d.vaddr, d.bytes.data(), d.bytes.size());
     }
     t.regs[2] = c.localStoreSize;
     t.pc = (program.entry - program.textBase) / 4;
