@@ -86,6 +86,13 @@ linkProgram(std::vector<std::unique_ptr<llvm::Module>> units,
     }
   }
 
+  // _start (runtime bitcode, built without -g) calls trax_main. Inlined there, trax_main's
+  // code would lose its line information (LLVM drops the locations of code inlined into a
+  // function without debug information), so with -g it stays a function: trax-sim's fault
+  // reports then name trax_main's file:line.
+  if (llvm::Function *m = program->getFunction("trax_main"); m && m->getSubprogram())
+    m->addFnAttr(llvm::Attribute::NoInline);
+
   llvm::SMDiagnostic diagnostic;
   std::unique_ptr<llvm::Module> runtime =
       llvm::parseIRFile(runtimePath, diagnostic, program->getContext());
