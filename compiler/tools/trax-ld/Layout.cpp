@@ -1,6 +1,6 @@
 // Layout: .text at the instruction-memory base; .rodata, .data (with .sdata) and .bss (with
 // COMMON) in the local-store image from address 256 up; debug sections merged by name at
-// address 0; .trax.slots masks ORed together.
+// address 0; .trax.slots masks ORed together (dropped if some object with code has none).
 #include "Linker.h"
 
 #include "llvm/ADT/StringSet.h"
@@ -45,10 +45,14 @@ void Linker::layoutSections() {
   Rodata = makeSection(".rodata", ELF::SHT_PROGBITS, ELF::SHF_ALLOC);
   Data = makeSection(".data", ELF::SHT_PROGBITS, ELF::SHF_ALLOC | ELF::SHF_WRITE);
   Bss = makeSection(".bss", ELF::SHT_NOBITS, ELF::SHF_ALLOC | ELF::SHF_WRITE);
+  bool SlotsUnknown = false;
   for (ObjectFile *Obj : Objects) {
+    bool HasCode = false, HasSlots = false;
     for (auto &Section : Obj->Sections) {
       if (!Section || Section->Discarded || !Section->Live)
         continue;
+      HasCode |= Section->Kind == OutputKind::Text && Section->Size > 0;
+      HasSlots |= Section->Kind == OutputKind::Slots;
       switch (Section->Kind) {
       case OutputKind::Text:
         Text->Members.push_back(Section.get());
@@ -83,7 +87,11 @@ void Linker::layoutSections() {
         break;
       }
     }
+    // Code without a recorded mask may read any header slot.
+    SlotsUnknown |= HasCode && !HasSlots;
   }
+  if (SlotsUnknown)
+    HaveSlots = false; // no .trax.slots: the simulator builds every scene part
 
   uint64_t TextEnd = place(*Text, Options.TextBase);
   if (TextEnd > UINT32_MAX)

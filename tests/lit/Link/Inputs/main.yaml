@@ -50,7 +50,7 @@ Sections:
     Flags:   [ SHF_ALLOC, SHF_WRITE ]
     AddressAlign: 16
     Size:    32
-  - Name:    .trax.slots
+  - Name:    [[SLOTS=.trax.slots]]
     Type:    SHT_PROGBITS
     AddressAlign: 8
     Content: "0001000000000000"
