@@ -26,6 +26,9 @@ add_library(trax_sim STATIC
 target_include_directories(trax_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
 target_link_libraries(trax_sim PUBLIC trax_isa trax_format trax_memory Threads::Threads)
 
+# Source locations from DWARF for fault reports (trax_debuginfo; libLLVM's reader).
+add_subdirectory(debuginfo)
+
 # The cycle-level model (trax_timing, docs/timing.md).
 add_subdirectory(timing)
 
@@ -37,7 +40,7 @@ find_library(TRAX_OIIO_LIBRARY OpenImageIO REQUIRED)
 find_library(TRAX_OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
 add_executable(trax-sim tools/trax-sim/main.cpp tools/trax-sim/Options.cpp
   tools/trax-sim/ImageOutput.cpp tools/trax-sim/Report.cpp tools/trax-sim/SceneCli.cpp)
-target_link_libraries(trax-sim PRIVATE trax_sim trax_timing_cli trax_scene nlohmann_json::nlohmann_json ${TRAX_OIIO_LIBRARY} ${TRAX_OIIO_UTIL_LIBRARY})
+target_link_libraries(trax-sim PRIVATE trax_sim trax_debuginfo trax_timing_cli trax_scene nlohmann_json::nlohmann_json ${TRAX_OIIO_LIBRARY} ${TRAX_OIIO_UTIL_LIBRARY})
 
 add_executable(trax-mkdemo tools/trax-mkdemo/main.cpp)
 target_link_libraries(trax-mkdemo PRIVATE trax_sim)

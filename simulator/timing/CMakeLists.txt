@@ -8,4 +8,4 @@ target_link_libraries(trax_timing PUBLIC trax_sim nlohmann_json::nlohmann_json T
 
 # trax-sim's --timing options and run (linked into trax-sim; CLI11 is header-only).
 add_library(trax_timing_cli STATIC cli/TimingCli.cpp Progress.cpp)
-target_link_libraries(trax_timing_cli PUBLIC trax_timing)
+target_link_libraries(trax_timing_cli PUBLIC trax_timing PRIVATE trax_debuginfo)

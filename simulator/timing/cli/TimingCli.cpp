@@ -2,6 +2,7 @@
 
 #include "trax/timing/Progress.h"
 #include "trax/timing/TimingMachine.h"
+#include "trax/debuginfo/FaultLocation.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -90,6 +91,10 @@ int runTimingMode(const sim::Program &program, const sim::ChipConfig &chip,
   }
   if (result.fault) {
     std::fprintf(stderr, "trax-sim: %s\n", result.fault->message.c_str());
+    std::fputs(debuginfo::faultLocationText(
+                   *result.fault, debuginfo::SourceMap::fromFile(files.programName))
+                   .c_str(),
+               stderr);
     return 1;
   }
   if (files.writeImage) {

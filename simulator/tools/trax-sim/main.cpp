@@ -7,6 +7,7 @@
 
 #include "trax/isa/Disassembler.h"
 #include "trax/scene/SceneMemory.h"
+#include "trax/debuginfo/FaultLocation.h"
 #include "trax/sim/Machine.h"
 
 #include <cstdio>
@@ -64,6 +65,10 @@ int run(const simtool::Options &o) {
   }
   if (result.fault) {
     std::fprintf(stderr, "trax-sim: %s\n", result.fault->message.c_str());
+    std::fputs(debuginfo::faultLocationText(*result.fault,
+                                             debuginfo::SourceMap::fromFile(o.program))
+                   .c_str(),
+               stderr);
     return 1;
   }
   if (!o.output.empty()) {
