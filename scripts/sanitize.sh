@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The robustness run of docs/reliability.md, in one build directory (default build-sanitize):
+# clang-19 with TRAX_FUZZ=ON, which instruments every tool, library and test with
+# AddressSanitizer + UndefinedBehaviorSanitizer (and coverage for libFuzzer). Then ctest runs
+# the whole suite in it: every unit and lit test under the sanitizers, the fuzz seed and
+# regression replays, and a short fuzzing run of each parser (TRAX_FUZZ_SECONDS, default 15).
+# One build, not a sanitizer build plus a fuzz build, to keep CI within its time budget.
+# Environment: TRAX_SANITIZE_BUILD_DIR, TRAX_FUZZ_SECONDS, TRAX_JOBS; extra ctest arguments
+# are passed through (e.g. -L fuzz for the fuzzing runs alone).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+jobs=${TRAX_JOBS:-$(nproc)}
+build=${TRAX_SANITIZE_BUILD_DIR:-$root/build-sanitize}
+"$root/scripts/setup-deps.sh"
+
+# Any report fails the test that hit it; leaks count.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+
+if [ ! -f "$build/build.ninja" ]; then
+  # -O1 -g1: reports with source lines, and a build about as quick as -O2's.
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" "-DCMAKE_C_FLAGS_RELEASE=-O1 -g1" \
+    -DCMAKE_C_COMPILER=clang-19 -DCMAKE_CXX_COMPILER=clang++-19 -DTRAX_FUZZ=ON \
+    -DTRAX_FUZZ_SECONDS="${TRAX_FUZZ_SECONDS:-15}"
+fi
+cmake --build "$build" -j "$jobs"
+cd "$build"
+ctest --output-on-failure -j "$jobs" "$@"
