@@ -1,9 +1,10 @@
 //===-- TRaXDisassembler.cpp - Decode TRaX instruction words --------------===//
 //
-// Decodes 32-bit little-endian words with the TableGen decoder tables, which come from
-// the same instruction definitions (generated from docs/isa.csv) as the encoder. Unused
-// fields are fixed to zero in those definitions, so a word with a non-zero unused field
-// does not decode: it is an illegal instruction (docs/isa.md "Instruction encoding").
+// Decodes 32-bit little-endian words with the TableGen decoder tables, which
+// come from the same instruction definitions (generated from docs/isa.csv) as
+// the encoder. Unused fields are fixed to zero in those definitions, so a word
+// with a non-zero unused field does not decode: it is an illegal instruction
+// (docs/isa.md "Instruction encoding").
 //
 //===----------------------------------------------------------------------===//
 
@@ -28,15 +29,18 @@ namespace {
 
 class TRaXDisassembler : public MCDisassembler {
 public:
-  TRaXDisassembler(const MCSubtargetInfo &STI, MCContext &Ctx) : MCDisassembler(STI, Ctx) {}
+  TRaXDisassembler(const MCSubtargetInfo &STI, MCContext &Ctx)
+      : MCDisassembler(STI, Ctx) {}
 
-  DecodeStatus getInstruction(MCInst &Instr, uint64_t &Size, ArrayRef<uint8_t> Bytes,
-                              uint64_t Address, raw_ostream &CStream) const override;
+  DecodeStatus getInstruction(MCInst &Instr, uint64_t &Size,
+                              ArrayRef<uint8_t> Bytes, uint64_t Address,
+                              raw_ostream &CStream) const override;
 };
 
 } // namespace
 
-// Register numbers 0..63 in encoding order (the register enum is not guaranteed to be).
+// Register numbers 0..63 in encoding order (the register enum is not guaranteed
+// to be).
 static const MCPhysReg GPRByEncoding[64] = {
 #define R(N) TRaX::R##N
     R(0),  R(1),  R(2),  R(3),  R(4),  R(5),  R(6),  R(7),  R(8),  R(9),  R(10),
@@ -48,7 +52,8 @@ static const MCPhysReg GPRByEncoding[64] = {
 #undef R
 };
 
-static DecodeStatus DecodeGPRRegisterClass(MCInst &Inst, uint64_t RegNo, uint64_t Address,
+static DecodeStatus DecodeGPRRegisterClass(MCInst &Inst, uint64_t RegNo,
+                                           uint64_t Address,
                                            const MCDisassembler *Decoder) {
   if (RegNo >= 64)
     return MCDisassembler::Fail;
@@ -57,7 +62,8 @@ static DecodeStatus DecodeGPRRegisterClass(MCInst &Inst, uint64_t RegNo, uint64_
 }
 
 template <unsigned N>
-static DecodeStatus decodeSImmOperand(MCInst &Inst, uint64_t Imm, int64_t Address,
+static DecodeStatus decodeSImmOperand(MCInst &Inst, uint64_t Imm,
+                                      int64_t Address,
                                       const MCDisassembler *Decoder) {
   if (!isUInt<N>(Imm))
     return MCDisassembler::Fail;
@@ -66,7 +72,8 @@ static DecodeStatus decodeSImmOperand(MCInst &Inst, uint64_t Imm, int64_t Addres
 }
 
 template <unsigned N>
-static DecodeStatus decodeUImmOperand(MCInst &Inst, uint64_t Imm, int64_t Address,
+static DecodeStatus decodeUImmOperand(MCInst &Inst, uint64_t Imm,
+                                      int64_t Address,
                                       const MCDisassembler *Decoder) {
   if (!isUInt<N>(Imm))
     return MCDisassembler::Fail;
@@ -74,16 +81,18 @@ static DecodeStatus decodeUImmOperand(MCInst &Inst, uint64_t Imm, int64_t Addres
   return MCDisassembler::Success;
 }
 
-// Branch and jal fields count words from the branch; the operand keeps that count (as
-// the encoder and the instruction printer expect).
+// Branch and jal fields count words from the branch; the operand keeps that
+// count (as the encoder and the instruction printer expect).
 template <unsigned N>
-static DecodeStatus decodeBranchTarget(MCInst &Inst, uint64_t Imm, int64_t Address,
+static DecodeStatus decodeBranchTarget(MCInst &Inst, uint64_t Imm,
+                                       int64_t Address,
                                        const MCDisassembler *Decoder) {
   if (!isUInt<N>(Imm))
     return MCDisassembler::Fail;
   int64_t Words = SignExtend64<N>(Imm);
   if (!Decoder->tryAddingSymbolicOperand(Inst, Address + 4 * Words, Address,
-                                         /*IsBranch=*/true, /*Offset=*/0, /*OpSize=*/0,
+                                         /*IsBranch=*/true, /*Offset=*/0,
+                                         /*OpSize=*/0,
                                          /*InstSize=*/4))
     Inst.addOperand(MCOperand::createImm(Words));
   return MCDisassembler::Success;
@@ -92,7 +101,8 @@ static DecodeStatus decodeBranchTarget(MCInst &Inst, uint64_t Imm, int64_t Addre
 #include "TRaXGenDisassemblerTables.inc"
 
 DecodeStatus TRaXDisassembler::getInstruction(MCInst &Instr, uint64_t &Size,
-                                              ArrayRef<uint8_t> Bytes, uint64_t Address,
+                                              ArrayRef<uint8_t> Bytes,
+                                              uint64_t Address,
                                               raw_ostream &CStream) const {
   if (Bytes.size() < 4) {
     Size = Bytes.size();
@@ -103,11 +113,13 @@ DecodeStatus TRaXDisassembler::getInstruction(MCInst &Instr, uint64_t &Size,
   return decodeInstruction(DecoderTableTRaX32, Instr, Word, Address, this, STI);
 }
 
-static MCDisassembler *createTRaXDisassembler(const Target &T, const MCSubtargetInfo &STI,
+static MCDisassembler *createTRaXDisassembler(const Target &T,
+                                              const MCSubtargetInfo &STI,
                                               MCContext &Ctx) {
   return new TRaXDisassembler(STI, Ctx);
 }
 
 extern "C" LLVM_EXTERNAL_VISIBILITY void LLVMInitializeTRaXDisassembler() {
-  TargetRegistry::RegisterMCDisassembler(getTheTRaXTarget(), createTRaXDisassembler);
+  TargetRegistry::RegisterMCDisassembler(getTheTRaXTarget(),
+                                         createTRaXDisassembler);
 }

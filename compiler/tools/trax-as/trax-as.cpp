@@ -1,7 +1,9 @@
-// trax-as: assembles TRaX assembly (docs/isa.md "Assembly syntax") into an ELF32 relocatable
-// object, or echoes it as canonical assembly with each instruction's encoding
-// (--show-encoding), using the TRaX LLVM backend's MC layer. Errors are reported as
-// file:line:col with the offending line and a caret; the exit status is then 1.
+// trax-as: assembles TRaX assembly (docs/isa.md "Assembly syntax") into an
+// ELF32 relocatable object, or echoes it as canonical assembly with each
+// instruction's encoding
+// (--show-encoding), using the TRaX LLVM backend's MC layer. Errors are
+// reported as file:line:col with the offending line and a caret; the exit
+// status is then 1.
 #include <CLI/CLI.hpp>
 
 #include "llvm/MC/MCAsmBackend.h"
@@ -29,7 +31,8 @@
 
 using namespace llvm;
 
-// Defined by libTRaX.so; calling them also keeps the library linked under --as-needed.
+// Defined by libTRaX.so; calling them also keeps the library linked under
+// --as-needed.
 extern "C" void LLVMInitializeTRaXTargetInfo();
 extern "C" void LLVMInitializeTRaXTargetMC();
 extern "C" void LLVMInitializeTRaXAsmParser();
@@ -40,17 +43,22 @@ static int fail(const Twine &Message) {
 }
 
 int main(int argc, char **argv) {
-  CLI::App App{"trax-as: assembles TRaX assembly into an ELF32 object (docs/tools.md)"};
+  CLI::App App{
+      "trax-as: assembles TRaX assembly into an ELF32 object (docs/tools.md)"};
   std::string Input = "-", Output, FileType = "obj", Features;
   bool ShowEncoding = false;
   std::vector<std::string> IncludeDirs;
-  App.add_option("input", Input, "assembly file ('-' for standard input)")->capture_default_str();
-  App.add_option("-o,--output", Output, "output file (default: <input>.o, or stdout for asm)");
-  App.add_option("--filetype", FileType, "obj: ELF object; asm: canonical assembly")
+  App.add_option("input", Input, "assembly file ('-' for standard input)")
+      ->capture_default_str();
+  App.add_option("-o,--output", Output,
+                 "output file (default: <input>.o, or stdout for asm)");
+  App.add_option("--filetype", FileType,
+                 "obj: ELF object; asm: canonical assembly")
       ->check(CLI::IsMember({"obj", "asm"}))
       ->capture_default_str();
   App.add_flag("--show-encoding", ShowEncoding,
-               "prints assembly with each instruction's encoding (implies --filetype=asm)");
+               "prints assembly with each instruction's encoding (implies "
+               "--filetype=asm)");
   App.add_option("--mattr", Features, "target features, e.g. +fma");
   App.add_option("-I", IncludeDirs, "directory searched by .include");
   // llvm-mc spellings, so that lit tests read like LLVM's.
@@ -93,10 +101,13 @@ int main(int argc, char **argv) {
 
   MCTargetOptions Options;
   Options.ShowMCEncoding = ShowEncoding;
-  Options.AsmVerbose = true; // comments (the encodings) are printed only in verbose mode
+  Options.AsmVerbose =
+      true; // comments (the encodings) are printed only in verbose mode
   std::unique_ptr<MCRegisterInfo> MRI(TheTarget->createMCRegInfo(TripleName));
-  std::unique_ptr<MCAsmInfo> MAI(TheTarget->createMCAsmInfo(*MRI, TripleName, Options));
-  MAI->setPreserveAsmComments(false); // do not echo the input's comments (nor CHECK lines)
+  std::unique_ptr<MCAsmInfo> MAI(
+      TheTarget->createMCAsmInfo(*MRI, TripleName, Options));
+  MAI->setPreserveAsmComments(
+      false); // do not echo the input's comments (nor CHECK lines)
   std::unique_ptr<MCInstrInfo> MCII(TheTarget->createMCInstrInfo());
   std::unique_ptr<MCSubtargetInfo> STI(
       TheTarget->createMCSubtargetInfo(TripleName, "generic", Features));
@@ -108,24 +119,27 @@ int main(int argc, char **argv) {
   Ctx.setObjectFileInfo(MOFI.get());
 
   std::error_code EC;
-  auto Out = std::make_unique<ToolOutputFile>(Output, EC, Object ? sys::fs::OF_None
-                                                                 : sys::fs::OF_Text);
+  auto Out = std::make_unique<ToolOutputFile>(
+      Output, EC, Object ? sys::fs::OF_None : sys::fs::OF_Text);
   if (EC)
     return fail("cannot open " + Output + ": " + EC.message());
 
   std::unique_ptr<MCStreamer> Streamer;
   if (Object) {
-    std::unique_ptr<MCAsmBackend> Backend(TheTarget->createMCAsmBackend(*STI, *MRI, Options));
-    std::unique_ptr<MCCodeEmitter> Emitter(TheTarget->createMCCodeEmitter(*MCII, Ctx));
+    std::unique_ptr<MCAsmBackend> Backend(
+        TheTarget->createMCAsmBackend(*STI, *MRI, Options));
+    std::unique_ptr<MCCodeEmitter> Emitter(
+        TheTarget->createMCCodeEmitter(*MCII, Ctx));
     if (!Backend || !Emitter)
       return fail("the TRaX target cannot write objects");
     auto Writer = Backend->createObjectWriter(Out->os());
-    Streamer.reset(TheTarget->createMCObjectStreamer(TheTriple, Ctx, std::move(Backend),
-                                                     std::move(Writer), std::move(Emitter),
-                                                     *STI));
+    Streamer.reset(TheTarget->createMCObjectStreamer(
+        TheTriple, Ctx, std::move(Backend), std::move(Writer),
+        std::move(Emitter), *STI));
   } else {
     // The asm streamer takes ownership of the printer.
-    MCInstPrinter *Printer = TheTarget->createMCInstPrinter(TheTriple, 0, *MAI, *MCII, *MRI);
+    MCInstPrinter *Printer =
+        TheTarget->createMCInstPrinter(TheTriple, 0, *MAI, *MCII, *MRI);
     if (!Printer)
       return fail("the TRaX target has no instruction printer");
     std::unique_ptr<MCCodeEmitter> Emitter;
@@ -139,7 +153,8 @@ int main(int argc, char **argv) {
         std::move(Emitter), std::move(Backend)));
   }
 
-  std::unique_ptr<MCAsmParser> Parser(createMCAsmParser(SrcMgr, Ctx, *Streamer, *MAI));
+  std::unique_ptr<MCAsmParser> Parser(
+      createMCAsmParser(SrcMgr, Ctx, *Streamer, *MAI));
   std::unique_ptr<MCTargetAsmParser> TargetParser(
       TheTarget->createMCAsmParser(*STI, *Parser, *MCII, Options));
   if (!TargetParser)

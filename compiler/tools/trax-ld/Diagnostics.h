@@ -1,5 +1,6 @@
-// Error reporting for trax-ld: every message names the tool, and the link fails (non-zero exit)
-// when any error was reported, after as many errors as possible were shown.
+// Error reporting for trax-ld: every message names the tool, and the link fails
+// (non-zero exit) when any error was reported, after as many errors as possible
+// were shown.
 #pragma once
 
 #include "llvm/Support/Error.h"
@@ -18,7 +19,8 @@ public:
   void warning(const llvm::Twine &Message) {
     llvm::errs() << "trax-ld: warning: " << Message << "\n";
   }
-  // Reports an llvm::Error with the file it came from; returns true if there was one.
+  // Reports an llvm::Error with the file it came from; returns true if there
+  // was one.
   bool check(llvm::Error E, const llvm::Twine &Where) {
     if (!E)
       return false;

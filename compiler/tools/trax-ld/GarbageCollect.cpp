@@ -1,6 +1,6 @@
-// --gc-sections: keeps only the allocated sections reachable through relocations from the
-// entry point (debug sections and .trax.slots are always kept; their references to removed
-// code resolve to 0).
+// --gc-sections: keeps only the allocated sections reachable through
+// relocations from the entry point (debug sections and .trax.slots are always
+// kept; their references to removed code resolve to 0).
 #include "Linker.h"
 
 #include "llvm/BinaryFormat/ELF.h"
@@ -13,8 +13,10 @@ void Linker::collectGarbage() {
   std::vector<InputSection *> Work;
   for (ObjectFile *Obj : Objects)
     for (auto &Section : Obj->Sections)
-      if (Section && (Section->Kind == OutputKind::Text || Section->Kind == OutputKind::Rodata ||
-                      Section->Kind == OutputKind::Data || Section->Kind == OutputKind::Bss))
+      if (Section && (Section->Kind == OutputKind::Text ||
+                      Section->Kind == OutputKind::Rodata ||
+                      Section->Kind == OutputKind::Data ||
+                      Section->Kind == OutputKind::Bss))
         Section->Live = false;
   auto Mark = [&](InputSection *Section) {
     if (Section && !Section->Live && !Section->Discarded) {
@@ -25,8 +27,8 @@ void Linker::collectGarbage() {
   auto It = Globals.find(Options.Entry);
   if (It != Globals.end() && It->second->Definition)
     Mark(It->second->Definition->Section);
-  // Sections that are never collected still hold references that keep code alive only if the
-  // code is otherwise reachable; they are not roots.
+  // Sections that are never collected still hold references that keep code
+  // alive only if the code is otherwise reachable; they are not roots.
   while (!Work.empty()) {
     InputSection *Section = Work.back();
     Work.pop_back();

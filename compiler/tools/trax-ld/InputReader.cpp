@@ -22,8 +22,9 @@ OutputKind classifySection(StringRef Name, uint32_t Type, uint64_t Flags) {
     return OutputKind::Debug;
   if (!(Flags & ELF::SHF_ALLOC))
     return OutputKind::None;
-  if (Type != ELF::SHT_PROGBITS && Type != ELF::SHT_NOBITS && Type != ELF::SHT_INIT_ARRAY &&
-      Type != ELF::SHT_FINI_ARRAY && Type != ELF::SHT_PREINIT_ARRAY)
+  if (Type != ELF::SHT_PROGBITS && Type != ELF::SHT_NOBITS &&
+      Type != ELF::SHT_INIT_ARRAY && Type != ELF::SHT_FINI_ARRAY &&
+      Type != ELF::SHT_PREINIT_ARRAY)
     return OutputKind::None;
   if (Flags & ELF::SHF_EXECINSTR)
     return OutputKind::Text;
@@ -52,12 +53,14 @@ public:
       return false;
     }
     if (Header.e_type != ELF::ET_REL) {
-      Diag.error(Obj.Name + ": not a relocatable object (e_type " + Twine(Header.e_type) + ")");
+      Diag.error(Obj.Name + ": not a relocatable object (e_type " +
+                 Twine(Header.e_type) + ")");
       return false;
     }
     if (Header.e_flags & ~(EF_TRAX_FMA | EF_TRAX_APPROX)) {
-      Diag.error(Obj.Name + ": unknown e_flags bits 0x" +
-                 Twine::utohexstr(Header.e_flags & ~(EF_TRAX_FMA | EF_TRAX_APPROX)));
+      Diag.error(
+          Obj.Name + ": unknown e_flags bits 0x" +
+          Twine::utohexstr(Header.e_flags & ~(EF_TRAX_FMA | EF_TRAX_APPROX)));
       return false;
     }
     Obj.ElfFlags = Header.e_flags;
@@ -77,7 +80,8 @@ private:
       Diag.error(Obj.Name + ": not an ELF file");
       return false;
     }
-    if (B[ELF::EI_CLASS] != ELF::ELFCLASS32 || B[ELF::EI_DATA] != ELF::ELFDATA2LSB) {
+    if (B[ELF::EI_CLASS] != ELF::ELFCLASS32 ||
+        B[ELF::EI_DATA] != ELF::ELFDATA2LSB) {
       Diag.error(Obj.Name + ": not a 32-bit little-endian ELF file");
       return false;
     }
@@ -96,8 +100,9 @@ private:
       if (!NameOrErr)
         return !Diag.check(NameOrErr.takeError(), where(I));
       if (Shdr.sh_type == ELF::SHT_REL) {
-        Diag.error(where(I) + " (" + *NameOrErr +
-                   "): SHT_REL relocations are not used by TRaX (expected SHT_RELA)");
+        Diag.error(
+            where(I) + " (" + *NameOrErr +
+            "): SHT_REL relocations are not used by TRaX (expected SHT_RELA)");
         return false;
       }
       if (Shdr.sh_type == ELF::SHT_SYMTAB) {
@@ -107,7 +112,8 @@ private:
         }
         SymtabIndex = I;
       }
-      OutputKind Kind = classifySection(*NameOrErr, Shdr.sh_type, Shdr.sh_flags);
+      OutputKind Kind =
+          classifySection(*NameOrErr, Shdr.sh_type, Shdr.sh_flags);
       if (Kind == OutputKind::None)
         continue;
       auto Section = std::make_unique<InputSection>();
@@ -127,7 +133,8 @@ private:
       if (Shdr.sh_type != ELF::SHT_NOBITS) {
         auto ContentsOrErr = File.getSectionContents(Shdr);
         if (!ContentsOrErr)
-          return !Diag.check(ContentsOrErr.takeError(), where(I) + " (" + Section->Name + ")");
+          return !Diag.check(ContentsOrErr.takeError(),
+                             where(I) + " (" + Section->Name + ")");
         Section->Contents = *ContentsOrErr;
       }
       if (Kind == OutputKind::Slots && Section->Size != 8) {
@@ -155,7 +162,8 @@ private:
       InputSymbol In;
       auto NameOrErr = Sym.getName(*StrtabOrErr);
       if (!NameOrErr)
-        return !Diag.check(NameOrErr.takeError(), Obj.Name + ": symbol " + Twine(Index));
+        return !Diag.check(NameOrErr.takeError(),
+                           Obj.Name + ": symbol " + Twine(Index));
       In.Name = NameOrErr->str();
       In.Binding = Sym.getBinding();
       In.Type = Sym.getType();
@@ -163,16 +171,18 @@ private:
       In.Value = Sym.st_value;
       In.Size = Sym.st_size;
       if (Sym.st_shndx == ELF::SHN_XINDEX) {
-        Diag.error(Obj.Name + ": symbol '" + In.Name + "' uses SHN_XINDEX (unsupported)");
+        Diag.error(Obj.Name + ": symbol '" + In.Name +
+                   "' uses SHN_XINDEX (unsupported)");
         return false;
       }
-      bool Special = Sym.st_shndx == ELF::SHN_UNDEF || Sym.st_shndx == ELF::SHN_ABS ||
+      bool Special = Sym.st_shndx == ELF::SHN_UNDEF ||
+                     Sym.st_shndx == ELF::SHN_ABS ||
                      Sym.st_shndx == ELF::SHN_COMMON;
       if (!Special) {
         if (Sym.st_shndx >= Sections.size()) {
-          Diag.error(Obj.Name + ": symbol '" + In.Name + "' has section index " +
-                     Twine(Sym.st_shndx) + " past the " + Twine(Sections.size()) +
-                     " sections");
+          Diag.error(Obj.Name + ": symbol '" + In.Name +
+                     "' has section index " + Twine(Sym.st_shndx) +
+                     " past the " + Twine(Sections.size()) + " sections");
           return false;
         }
         In.Section = Obj.Sections[Sym.st_shndx].get();
@@ -181,14 +191,14 @@ private:
         In.Name = In.Section->Name;
       if (In.Section && In.Value > In.Section->Size) {
         Diag.error(Obj.Name + ": symbol '" + In.Name + "' value 0x" +
-                   Twine::utohexstr(In.Value) + " lies past the end of section " +
-                   In.Section->Name);
+                   Twine::utohexstr(In.Value) +
+                   " lies past the end of section " + In.Section->Name);
         return false;
       }
-      if (Index != 0 && In.Binding != ELF::STB_LOCAL && In.Binding != ELF::STB_GLOBAL &&
-          In.Binding != ELF::STB_WEAK) {
-        Diag.error(Obj.Name + ": symbol '" + In.Name + "' has unknown binding " +
-                   Twine(unsigned(In.Binding)));
+      if (Index != 0 && In.Binding != ELF::STB_LOCAL &&
+          In.Binding != ELF::STB_GLOBAL && In.Binding != ELF::STB_WEAK) {
+        Diag.error(Obj.Name + ": symbol '" + In.Name +
+                   "' has unknown binding " + Twine(unsigned(In.Binding)));
         return false;
       }
       Obj.Symbols.push_back(std::move(In));
@@ -203,13 +213,14 @@ private:
       if (Shdr.sh_type != ELF::SHT_RELA)
         continue;
       if (Shdr.sh_info >= Sections.size() || Shdr.sh_link != SymtabIndex) {
-        Diag.error(where(I) + ": relocation section with bad sh_info " + Twine(Shdr.sh_info) +
-                   " or sh_link " + Twine(Shdr.sh_link));
+        Diag.error(where(I) + ": relocation section with bad sh_info " +
+                   Twine(Shdr.sh_info) + " or sh_link " + Twine(Shdr.sh_link));
         return false;
       }
       InputSection *Target = Obj.Sections[Shdr.sh_info].get();
       if (!Target)
-        continue; // relocations for a section we drop (.eh_frame, .llvm_addrsig ...)
+        continue; // relocations for a section we drop (.eh_frame, .llvm_addrsig
+                  // ...)
       auto RelasOrErr = File.relas(Shdr);
       if (!RelasOrErr)
         return !Diag.check(RelasOrErr.takeError(), where(I));
@@ -223,14 +234,17 @@ private:
           return false;
         }
         if (Rel.SymbolIndex >= Obj.Symbols.size()) {
-          Diag.error(Location + ": relocation refers to symbol " + Twine(Rel.SymbolIndex) +
-                     " past the " + Twine(Obj.Symbols.size()) + " symbols");
+          Diag.error(Location + ": relocation refers to symbol " +
+                     Twine(Rel.SymbolIndex) + " past the " +
+                     Twine(Obj.Symbols.size()) + " symbols");
           return false;
         }
         uint64_t Width = Rel.Type == R_TRAX_NONE ? 0 : 4;
-        if (uint64_t(Rel.Offset) + Width > Target->Size || Target->Type == ELF::SHT_NOBITS) {
-          Diag.error(Location + ": relocation lies outside section " + Target->Name +
-                     " (size 0x" + Twine::utohexstr(Target->Size) + ")");
+        if (uint64_t(Rel.Offset) + Width > Target->Size ||
+            Target->Type == ELF::SHT_NOBITS) {
+          Diag.error(Location + ": relocation lies outside section " +
+                     Target->Name + " (size 0x" +
+                     Twine::utohexstr(Target->Size) + ")");
           return false;
         }
         Target->Relocations.push_back(Rel);
@@ -239,13 +253,15 @@ private:
     return true;
   }
 
-  // COMDAT groups: remember signatures; the linker keeps the first group of each name.
+  // COMDAT groups: remember signatures; the linker keeps the first group of
+  // each name.
   bool readGroups(const Elf &File) {
     for (unsigned I = 1; I < Sections.size(); ++I) {
       const auto &Shdr = Sections[I];
       if (Shdr.sh_type != ELF::SHT_GROUP)
         continue;
-      auto WordsOrErr = File.template getSectionContentsAsArray<ELFT::Word>(Shdr);
+      auto WordsOrErr =
+          File.template getSectionContentsAsArray<ELFT::Word>(Shdr);
       if (!WordsOrErr)
         return !Diag.check(WordsOrErr.takeError(), where(I) + " (group)");
       if (WordsOrErr->empty() || Shdr.sh_info >= Obj.Symbols.size()) {
@@ -257,7 +273,8 @@ private:
       const std::string &Signature = Obj.Symbols[Shdr.sh_info].Name;
       for (ELFT::Word Member : WordsOrErr->drop_front()) {
         if (Member >= Sections.size()) {
-          Diag.error(where(I) + ": section group member " + Twine(Member) + " out of range");
+          Diag.error(where(I) + ": section group member " + Twine(Member) +
+                     " out of range");
           return false;
         }
         Groups[Signature].push_back(Member);
@@ -287,7 +304,8 @@ bool readObject(ObjectFile &Obj, Diagnostics &Diag,
   return true;
 }
 
-bool readInputFile(const std::string &Path, InputGroup &Group, Diagnostics &Diag) {
+bool readInputFile(const std::string &Path, InputGroup &Group,
+                   Diagnostics &Diag) {
   auto BufferOrErr = MemoryBuffer::getFile(Path, /*IsText=*/false,
                                            /*RequiresNullTerminator=*/false);
   if (!BufferOrErr) {
@@ -306,7 +324,8 @@ bool readInputFile(const std::string &Path, InputGroup &Group, Diagnostics &Diag
     return true;
   }
   Group.IsArchive = true;
-  Expected<std::unique_ptr<Archive>> ArchiveOrErr = Archive::create(Group.Buffer->getMemBufferRef());
+  Expected<std::unique_ptr<Archive>> ArchiveOrErr =
+      Archive::create(Group.Buffer->getMemBufferRef());
   if (!ArchiveOrErr)
     return !Diag.check(ArchiveOrErr.takeError(), Path);
   Error Err = Error::success();
@@ -321,7 +340,8 @@ bool readInputFile(const std::string &Path, InputGroup &Group, Diagnostics &Diag
       continue;
     Expected<StringRef> DataOrErr = Child.getBuffer();
     if (!DataOrErr) {
-      Ok = !Diag.check(DataOrErr.takeError(), Path + "(" + *NameOrErr + ")") && Ok;
+      Ok = !Diag.check(DataOrErr.takeError(), Path + "(" + *NameOrErr + ")") &&
+           Ok;
       continue;
     }
     auto Obj = std::make_unique<ObjectFile>();

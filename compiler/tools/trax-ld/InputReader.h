@@ -1,5 +1,6 @@
-// Reads TRaX ELF32 relocatable objects and static archives into the linker's model, checking
-// every header, index and offset so that a truncated or corrupted file gets a located error.
+// Reads TRaX ELF32 relocatable objects and static archives into the linker's
+// model, checking every header, index and offset so that a truncated or
+// corrupted file gets a located error.
 #pragma once
 
 #include "Diagnostics.h"
@@ -10,14 +11,17 @@
 
 namespace traxld {
 
-// One command-line input: an object, or the members of an archive (not yet included).
+// One command-line input: an object, or the members of an archive (not yet
+// included).
 struct InputGroup {
   bool IsArchive = false;
-  std::unique_ptr<llvm::MemoryBuffer> Buffer; // owns the bytes every object points into
+  std::unique_ptr<llvm::MemoryBuffer>
+      Buffer; // owns the bytes every object points into
   std::vector<std::unique_ptr<ObjectFile>> Objects;
 };
 
 // Reads Path; on failure reports the error and returns false.
-bool readInputFile(const std::string &Path, InputGroup &Group, Diagnostics &Diag);
+bool readInputFile(const std::string &Path, InputGroup &Group,
+                   Diagnostics &Diag);
 
 } // namespace traxld

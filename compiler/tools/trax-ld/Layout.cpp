@@ -1,6 +1,7 @@
-// Layout: .text at the instruction-memory base; .rodata, .data (with .sdata) and .bss (with
-// COMMON) in the local-store image from address 256 up; debug sections merged by name at
-// address 0; .trax.slots masks ORed together (dropped if some object with code has none).
+// Layout: .text at the instruction-memory base; .rodata, .data (with .sdata)
+// and .bss (with COMMON) in the local-store image from address 256 up; debug
+// sections merged by name at address 0; .trax.slots masks ORed together
+// (dropped if some object with code has none).
 #include "Linker.h"
 
 #include "llvm/ADT/StringSet.h"
@@ -14,7 +15,8 @@ namespace traxld {
 
 namespace {
 
-std::unique_ptr<OutputSection> makeSection(StringRef Name, uint32_t Type, uint32_t Flags) {
+std::unique_ptr<OutputSection> makeSection(StringRef Name, uint32_t Type,
+                                           uint32_t Flags) {
   auto Out = std::make_unique<OutputSection>();
   Out->Name = Name.str();
   Out->Type = Type;
@@ -22,7 +24,8 @@ std::unique_ptr<OutputSection> makeSection(StringRef Name, uint32_t Type, uint32
   return Out;
 }
 
-// Places the members from Cursor up, honouring each alignment; returns the end address.
+// Places the members from Cursor up, honouring each alignment; returns the end
+// address.
 uint64_t place(OutputSection &Out, uint64_t Cursor) {
   for (InputSection *Member : Out.Members)
     Out.Alignment = std::max(Out.Alignment, Member->Alignment);
@@ -41,9 +44,11 @@ uint64_t place(OutputSection &Out, uint64_t Cursor) {
 } // namespace
 
 void Linker::layoutSections() {
-  Text = makeSection(".text", ELF::SHT_PROGBITS, ELF::SHF_ALLOC | ELF::SHF_EXECINSTR);
+  Text = makeSection(".text", ELF::SHT_PROGBITS,
+                     ELF::SHF_ALLOC | ELF::SHF_EXECINSTR);
   Rodata = makeSection(".rodata", ELF::SHT_PROGBITS, ELF::SHF_ALLOC);
-  Data = makeSection(".data", ELF::SHT_PROGBITS, ELF::SHF_ALLOC | ELF::SHF_WRITE);
+  Data =
+      makeSection(".data", ELF::SHT_PROGBITS, ELF::SHF_ALLOC | ELF::SHF_WRITE);
   Bss = makeSection(".bss", ELF::SHT_NOBITS, ELF::SHF_ALLOC | ELF::SHF_WRITE);
   bool SlotsUnknown = false;
   for (ObjectFile *Obj : Objects) {
@@ -95,7 +100,8 @@ void Linker::layoutSections() {
 
   uint64_t TextEnd = place(*Text, Options.TextBase);
   if (TextEnd > UINT32_MAX)
-    Diag.error("the .text section (" + Twine(Text->Size) + " bytes) does not fit below 4 GiB");
+    Diag.error("the .text section (" + Twine(Text->Size) +
+               " bytes) does not fit below 4 GiB");
   uint64_t Cursor = place(*Rodata, Options.DataBase);
   Cursor = place(*Data, Cursor);
   uint64_t DataEnd = Cursor;
@@ -120,9 +126,11 @@ void Linker::layoutSections() {
   if (Cursor > Options.LocalStoreSize)
     Diag.error("the local-store image (.rodata, .data, .bss: 256 to 0x" +
                Twine::utohexstr(Cursor) + ") does not fit in the " +
-               Twine(Options.LocalStoreSize) + "-byte local store (--local-store-size)");
+               Twine(Options.LocalStoreSize) +
+               "-byte local store (--local-store-size)");
 
-  // Symbols the linker provides when a program asks for them (heap start, .bss bounds).
+  // Symbols the linker provides when a program asks for them (heap start, .bss
+  // bounds).
   auto Provide = [&](StringRef Name, uint64_t Value, OutputSection *Section) {
     auto It = Globals.find(Name);
     if (It == Globals.end() || It->second->isDefined())
@@ -137,12 +145,13 @@ void Linker::layoutSections() {
   Provide("_end", Cursor, Bss.get());
 }
 
-// An undefined symbol is an error when the entry needs it or a kept section refers to it
-// without a weak reference.
+// An undefined symbol is an error when the entry needs it or a kept section
+// refers to it without a weak reference.
 void Linker::checkUndefined() {
   auto Entry = Globals.find(Options.Entry);
   if (!Entry->second->isDefined())
-    Diag.error("entry symbol '" + Options.Entry + "' is not defined (option -e)");
+    Diag.error("entry symbol '" + Options.Entry +
+               "' is not defined (option -e)");
   llvm::StringSet<> Reported;
   for (ObjectFile *Obj : Objects) {
     for (auto &Section : Obj->Sections) {
@@ -150,7 +159,8 @@ void Linker::checkUndefined() {
         continue;
       for (const Relocation &R : Section->Relocations) {
         const InputSymbol &Sym = Obj->Symbols[R.SymbolIndex];
-        if (!Sym.Global || Sym.Global->isDefined() || Sym.Binding == ELF::STB_WEAK)
+        if (!Sym.Global || Sym.Global->isDefined() ||
+            Sym.Binding == ELF::STB_WEAK)
           continue;
         if (Reported.insert(Sym.Name).second)
           Diag.error("undefined symbol '" + Sym.Name + "', referenced by " +
@@ -165,9 +175,10 @@ void Linker::checkUndefined() {
   }
 }
 
-std::string Linker::location(const InputSection &Section, uint32_t Offset) const {
-  return Section.File->Name + ":(" + Section.Name + "+0x" + Twine::utohexstr(Offset).str() +
-         ")";
+std::string Linker::location(const InputSection &Section,
+                             uint32_t Offset) const {
+  return Section.File->Name + ":(" + Section.Name + "+0x" +
+         Twine::utohexstr(Offset).str() + ")";
 }
 
 } // namespace traxld

@@ -1,6 +1,7 @@
-// The link itself: symbol resolution (with archives and COMDAT groups), optional section
-// garbage collection, layout into instruction memory and the local-store image, relocation,
-// and writing the ELF32 executable that trax-sim loads (docs/isa.md "Executables").
+// The link itself: symbol resolution (with archives and COMDAT groups),
+// optional section garbage collection, layout into instruction memory and the
+// local-store image, relocation, and writing the ELF32 executable that trax-sim
+// loads (docs/isa.md "Executables").
 #pragma once
 
 #include "Diagnostics.h"
@@ -18,16 +19,19 @@ namespace traxld {
 struct LinkOptions {
   std::string OutputPath = "a.out";
   std::string Entry = "_start";
-  uint32_t TextBase = 0x1000;       // instruction memory; 0 stays unmapped so a null call faults
-  uint32_t DataBase = 256;          // the local store's first 256 bytes are never mapped
-  uint32_t LocalStoreSize = 65536;  // the image (without the stack) must fit below this
+  uint32_t TextBase =
+      0x1000; // instruction memory; 0 stays unmapped so a null call faults
+  uint32_t DataBase = 256; // the local store's first 256 bytes are never mapped
+  uint32_t LocalStoreSize =
+      65536; // the image (without the stack) must fit below this
   bool GcSections = false;
   bool Verbose = false;
 };
 
 class Linker {
 public:
-  Linker(LinkOptions Options, Diagnostics &Diag) : Options(std::move(Options)), Diag(Diag) {}
+  Linker(LinkOptions Options, Diagnostics &Diag)
+      : Options(std::move(Options)), Diag(Diag) {}
 
   void addInput(InputGroup Group) { Inputs.push_back(std::move(Group)); }
   // Runs every stage; returns false (after reporting) on any error.
@@ -46,8 +50,8 @@ private:
   void checkUndefined();
   // Relocate.cpp
   void applyRelocations();
-  bool symbolAddress(const ObjectFile &Obj, const InputSymbol &Sym, uint32_t &Address,
-                     const OutputSection *&Section) const;
+  bool symbolAddress(const ObjectFile &Obj, const InputSymbol &Sym,
+                     uint32_t &Address, const OutputSection *&Section) const;
   // Writer.cpp
   bool writeExecutable();
 

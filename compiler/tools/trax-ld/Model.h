@@ -1,5 +1,6 @@
-// The linker's view of its inputs and output: input sections and symbols read from ELF32
-// relocatable objects, global symbols after resolution, and output sections after layout.
+// The linker's view of its inputs and output: input sections and symbols read
+// from ELF32 relocatable objects, global symbols after resolution, and output
+// sections after layout.
 #pragma once
 
 #include "llvm/ADT/ArrayRef.h"
@@ -67,17 +68,20 @@ struct InputSymbol {
   uint16_t SectionIndex = 0;
   uint32_t Value = 0;
   uint32_t Size = 0;
-  InputSection *Section = nullptr; // null for undefined, absolute and common symbols
-  Symbol *Global = nullptr;        // set for global and weak symbols
+  InputSection *Section =
+      nullptr;              // null for undefined, absolute and common symbols
+  Symbol *Global = nullptr; // set for global and weak symbols
 };
 
 struct ObjectFile {
   std::string Name; // "a.o" or "libx.a(a.o)"
   llvm::StringRef Bytes;
   uint32_t ElfFlags = 0;
-  std::vector<std::unique_ptr<InputSection>> Sections; // by section index; null if ignored
-  std::vector<InputSymbol> Symbols;                    // by symbol index
-  bool Included = true; // archive members start excluded until something needs them
+  std::vector<std::unique_ptr<InputSection>>
+      Sections;                     // by section index; null if ignored
+  std::vector<InputSymbol> Symbols; // by symbol index
+  bool Included =
+      true; // archive members start excluded until something needs them
   // COMDAT groups of this object: signature -> member section indices.
   std::map<std::string, std::vector<unsigned>> Groups;
 };

@@ -1,6 +1,7 @@
-// Symbol resolution: strong definitions beat weak ones and COMMON, two strong definitions are
-// an error, archive members are included while they define a strongly referenced symbol, and
-// only the first COMDAT group of each signature is kept.
+// Symbol resolution: strong definitions beat weak ones and COMMON, two strong
+// definitions are an error, archive members are included while they define a
+// strongly referenced symbol, and only the first COMDAT group of each signature
+// is kept.
 #include "Linker.h"
 
 #include "llvm/BinaryFormat/ELF.h"
@@ -10,7 +11,8 @@ using namespace llvm;
 namespace traxld {
 
 void Linker::resolveSymbols() {
-  // The entry point is needed even though no object refers to it (it may come from an archive).
+  // The entry point is needed even though no object refers to it (it may come
+  // from an archive).
   auto &Entry = Globals[Options.Entry];
   Entry = std::make_unique<Symbol>();
   Entry->Name = Options.Entry;
@@ -51,9 +53,10 @@ void Linker::addGlobal(ObjectFile &Obj, InputSymbol &Sym) {
   Symbol &G = *Slot;
   Sym.Global = &G;
   bool Weak = Sym.Binding == ELF::STB_WEAK;
-  // A definition inside a discarded COMDAT copy refers to the kept copy instead.
-  bool Undefined =
-      Sym.SectionIndex == ELF::SHN_UNDEF || (Sym.Section && Sym.Section->Discarded);
+  // A definition inside a discarded COMDAT copy refers to the kept copy
+  // instead.
+  bool Undefined = Sym.SectionIndex == ELF::SHN_UNDEF ||
+                   (Sym.Section && Sym.Section->Discarded);
   if (Undefined) {
     if (!Weak)
       G.StrongReference = true;
@@ -68,10 +71,12 @@ void Linker::addGlobal(ObjectFile &Obj, InputSymbol &Sym) {
     }
     G.Common = true;
     G.CommonSize = std::max(G.CommonSize, Sym.Size);
-    G.CommonAlignment = std::max(G.CommonAlignment, std::max<uint32_t>(Sym.Value, 1));
+    G.CommonAlignment =
+        std::max(G.CommonAlignment, std::max<uint32_t>(Sym.Value, 1));
     if (!isPowerOf2_32(G.CommonAlignment)) {
-      Diag.error(Obj.Name + ": common symbol '" + Sym.Name + "' has alignment " +
-                 Twine(Sym.Value) + ", not a power of two");
+      Diag.error(Obj.Name + ": common symbol '" + Sym.Name +
+                 "' has alignment " + Twine(Sym.Value) +
+                 ", not a power of two");
       G.CommonAlignment = 1;
     }
     return;
@@ -91,11 +96,12 @@ void Linker::addGlobal(ObjectFile &Obj, InputSymbol &Sym) {
     G.Weak = false;
     return;
   }
-  Diag.error("duplicate symbol '" + Sym.Name + "': defined in " + G.Definer->Name + " and in " +
-             Obj.Name);
+  Diag.error("duplicate symbol '" + Sym.Name + "': defined in " +
+             G.Definer->Name + " and in " + Obj.Name);
 }
 
-// Archives are searched repeatedly (like --start-group), so member order does not matter.
+// Archives are searched repeatedly (like --start-group), so member order does
+// not matter.
 void Linker::includeArchiveMembers() {
   for (bool Changed = true; Changed;) {
     Changed = false;
@@ -108,7 +114,8 @@ void Linker::includeArchiveMembers() {
         bool Needed = false;
         for (size_t I = 1; I < Obj->Symbols.size() && !Needed; ++I) {
           const InputSymbol &Sym = Obj->Symbols[I];
-          if (Sym.Binding == ELF::STB_LOCAL || Sym.SectionIndex == ELF::SHN_UNDEF)
+          if (Sym.Binding == ELF::STB_LOCAL ||
+              Sym.SectionIndex == ELF::SHN_UNDEF)
             continue;
           auto It = Globals.find(Sym.Name);
           Needed = It != Globals.end() && It->second->StrongReference &&

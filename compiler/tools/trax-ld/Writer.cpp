@@ -1,6 +1,7 @@
-// Writes the linked program as an ELF32 little-endian ET_EXEC for EM_TRAX: a PT_LOAD with PF_X
-// for instruction memory, PT_LOADs for the local-store image, section headers (so that
-// trax-objdump and debuggers can read it), the symbol table, .trax.slots and DWARF.
+// Writes the linked program as an ELF32 little-endian ET_EXEC for EM_TRAX: a
+// PT_LOAD with PF_X for instruction memory, PT_LOADs for the local-store image,
+// section headers (so that trax-objdump and debuggers can read it), the symbol
+// table, .trax.slots and DWARF.
 #include "Linker.h"
 
 #include "llvm/BinaryFormat/ELF.h"
@@ -31,7 +32,8 @@ public:
 };
 
 struct SectionHeader {
-  uint32_t Name, Type, Flags, Address, Offset, Size, Link, Info, Alignment, EntrySize;
+  uint32_t Name, Type, Flags, Address, Offset, Size, Link, Info, Alignment,
+      EntrySize;
 };
 struct ProgramHeader {
   uint32_t Type, Offset, VAddr, FileSize, MemSize, Flags, Alignment;
@@ -40,8 +42,12 @@ struct ProgramHeader {
 class Image {
 public:
   void put8(uint32_t At, uint8_t V) { grow(At + 1)[At] = V; }
-  void put16(uint32_t At, uint16_t V) { support::endian::write16le(grow(At + 2) + At, V); }
-  void put32(uint32_t At, uint32_t V) { support::endian::write32le(grow(At + 4) + At, V); }
+  void put16(uint32_t At, uint16_t V) {
+    support::endian::write16le(grow(At + 2) + At, V);
+  }
+  void put32(uint32_t At, uint32_t V) {
+    support::endian::write32le(grow(At + 4) + At, V);
+  }
   void putBytes(uint32_t At, ArrayRef<uint8_t> B) {
     if (!B.empty())
       std::memcpy(grow(At + B.size()) + At, B.data(), B.size());
@@ -57,9 +63,10 @@ private:
   }
 };
 
-// The smallest offset >= Cursor that is congruent to Address modulo Alignment (ELF requires
-// p_offset == p_vaddr mod p_align).
-uint32_t congruentOffset(uint32_t Cursor, uint32_t Address, uint32_t Alignment) {
+// The smallest offset >= Cursor that is congruent to Address modulo Alignment
+// (ELF requires p_offset == p_vaddr mod p_align).
+uint32_t congruentOffset(uint32_t Cursor, uint32_t Address,
+                         uint32_t Alignment) {
   uint32_t Mask = Alignment - 1;
   return Cursor + ((Address - Cursor) & Mask);
 }
@@ -84,24 +91,27 @@ bool Linker::writeExecutable() {
     Slots->Size = 8;
     Slots->Data = SlotBytes;
   }
-  std::vector<OutputSection *> Order = {Text.get(), Rodata.get(), Data.get(), Bss.get()};
+  std::vector<OutputSection *> Order = {Text.get(), Rodata.get(), Data.get(),
+                                        Bss.get()};
   if (Slots)
     Order.push_back(Slots.get());
   for (auto &D : DebugSections)
     Order.push_back(D.get());
 
   // Program headers first: their count fixes where contents start.
-  unsigned NumSegments = 1 + (Rodata->Size ? 1 : 0) + (Data->Size || Bss->Size ? 1 : 0);
+  unsigned NumSegments =
+      1 + (Rodata->Size ? 1 : 0) + (Data->Size || Bss->Size ? 1 : 0);
   uint32_t Cursor = EhdrSize + NumSegments * PhdrSize;
   uint32_t LocalAlignment = std::max(Data->Alignment, Bss->Alignment);
   for (OutputSection *Out : Order) {
     if (Out->Size == 0 && Out != Text.get())
       continue;
     bool Alloc = Out->Flags & ELF::SHF_ALLOC;
-    uint32_t SegmentAlignment = Out == Data.get() || Out == Bss.get() ? LocalAlignment
-                                                                      : Out->Alignment;
-    Out->FileOffset = Alloc ? congruentOffset(Cursor, Out->Address, SegmentAlignment)
-                            : uint32_t(alignTo(Cursor, Out->Alignment));
+    uint32_t SegmentAlignment =
+        Out == Data.get() || Out == Bss.get() ? LocalAlignment : Out->Alignment;
+    Out->FileOffset =
+        Alloc ? congruentOffset(Cursor, Out->Address, SegmentAlignment)
+              : uint32_t(alignTo(Cursor, Out->Alignment));
     if (Out->Type != ELF::SHT_NOBITS)
       Cursor = Out->FileOffset + Out->Size;
     Out->Index = Sections.size() + 1;
@@ -122,15 +132,18 @@ bool Linker::writeExecutable() {
   Image Symtab;
   StringTable Names;
   uint32_t NumSymbols = 1;
-  auto AddSymbol = [&](StringRef Name, uint32_t Value, uint32_t Size, uint8_t Binding,
-                       uint8_t Type, const OutputSection *Section, bool Absolute) {
+  auto AddSymbol = [&](StringRef Name, uint32_t Value, uint32_t Size,
+                       uint8_t Binding, uint8_t Type,
+                       const OutputSection *Section, bool Absolute) {
     uint32_t At = NumSymbols++ * SymSize;
     Symtab.put32(At, Names.add(Name));
     Symtab.put32(At + 4, Value);
     Symtab.put32(At + 8, Size);
     Symtab.put8(At + 12, (Binding << 4) | Type);
     Symtab.put8(At + 13, ELF::STV_DEFAULT);
-    Symtab.put16(At + 14, Absolute ? ELF::SHN_ABS : Section ? Section->Index : ELF::SHN_UNDEF);
+    Symtab.put16(At + 14, Absolute  ? ELF::SHN_ABS
+                          : Section ? Section->Index
+                                    : ELF::SHN_UNDEF);
   };
   Symtab.put32(0, 0);
   Symtab.Bytes.resize(SymSize, 0);
@@ -138,7 +151,8 @@ bool Linker::writeExecutable() {
     for (size_t I = 1; I < Obj->Symbols.size(); ++I) {
       const InputSymbol &Sym = Obj->Symbols[I];
       if (Sym.Binding != ELF::STB_LOCAL || Sym.Type == ELF::STT_SECTION ||
-          Sym.Type == ELF::STT_FILE || Sym.Name.empty() || StringRef(Sym.Name).starts_with(".L"))
+          Sym.Type == ELF::STT_FILE || Sym.Name.empty() ||
+          StringRef(Sym.Name).starts_with(".L"))
         continue;
       bool Absolute = Sym.SectionIndex == ELF::SHN_ABS;
       if (!Absolute && (!Sym.Section || !Sym.Section->Output))
@@ -146,7 +160,8 @@ bool Linker::writeExecutable() {
       uint32_t Address;
       const OutputSection *Section;
       symbolAddress(*Obj, Sym, Address, Section);
-      AddSymbol(Sym.Name, Address, Sym.Size, ELF::STB_LOCAL, Sym.Type, Section, Absolute);
+      AddSymbol(Sym.Name, Address, Sym.Size, ELF::STB_LOCAL, Sym.Type, Section,
+                Absolute);
     }
   }
   uint32_t FirstGlobal = NumSymbols;
@@ -156,17 +171,20 @@ bool Linker::writeExecutable() {
     uint32_t Address;
     const OutputSection *Section;
     const InputSymbol *Def = G->Definition;
-    if (!G->LinkerDefined && !symbolAddress(*G->Definer, *Def, Address, Section))
+    if (!G->LinkerDefined &&
+        !symbolAddress(*G->Definer, *Def, Address, Section))
       continue; // defined in a removed section
     if (G->LinkerDefined) {
       Address = G->LinkerValue;
       Section = G->LinkerSection;
     }
     bool Absolute = !G->LinkerDefined && Def->SectionIndex == ELF::SHN_ABS;
-    uint8_t Type = G->Common ? uint8_t(ELF::STT_OBJECT) : Def ? Def->Type : ELF::STT_NOTYPE;
+    uint8_t Type = G->Common ? uint8_t(ELF::STT_OBJECT)
+                   : Def     ? Def->Type
+                             : ELF::STT_NOTYPE;
     uint32_t Size = G->Common ? G->CommonSize : Def ? Def->Size : 0;
-    AddSymbol(G->Name, Address, Size, G->Weak ? ELF::STB_WEAK : ELF::STB_GLOBAL, Type, Section,
-              Absolute);
+    AddSymbol(G->Name, Address, Size, G->Weak ? ELF::STB_WEAK : ELF::STB_GLOBAL,
+              Type, Section, Absolute);
   }
 
   unsigned SymtabIndex = Sections.size() + 1;
@@ -174,21 +192,34 @@ bool Linker::writeExecutable() {
   uint32_t StrtabName = SectionNames.add(".strtab");
   uint32_t ShstrtabName = SectionNames.add(".shstrtab");
   Cursor = alignTo(Cursor, 4);
-  SectionHeader SymtabHeader{SymtabName,  ELF::SHT_SYMTAB, 0, 0, Cursor, Symtab.size(),
-                             SymtabIndex + 1, FirstGlobal, 4, SymSize};
+  SectionHeader SymtabHeader{
+      SymtabName,    ELF::SHT_SYMTAB, 0,           0, Cursor,
+      Symtab.size(), SymtabIndex + 1, FirstGlobal, 4, SymSize};
   Cursor += Symtab.size();
-  SectionHeader StrtabHeader{StrtabName, ELF::SHT_STRTAB, 0, 0, Cursor, uint32_t(Names.Bytes.size()),
-                             0, 0, 1, 0};
+  SectionHeader StrtabHeader{StrtabName, ELF::SHT_STRTAB,
+                             0,          0,
+                             Cursor,     uint32_t(Names.Bytes.size()),
+                             0,          0,
+                             1,          0};
   Cursor += Names.Bytes.size();
-  SectionHeader ShstrtabHeader{ShstrtabName, ELF::SHT_STRTAB, 0, 0, Cursor,
-                               uint32_t(SectionNames.Bytes.size()), 0, 0, 1, 0};
+  SectionHeader ShstrtabHeader{ShstrtabName,
+                               ELF::SHT_STRTAB,
+                               0,
+                               0,
+                               Cursor,
+                               uint32_t(SectionNames.Bytes.size()),
+                               0,
+                               0,
+                               1,
+                               0};
   Cursor += SectionNames.Bytes.size();
   uint32_t SectionTable = alignTo(Cursor, 4);
   unsigned NumSections = Sections.size() + 4;
 
   Image File;
   // ELF header.
-  const uint8_t Ident[] = {0x7f, 'E', 'L', 'F', ELF::ELFCLASS32, ELF::ELFDATA2LSB, ELF::EV_CURRENT};
+  const uint8_t Ident[] = {
+      0x7f, 'E', 'L', 'F', ELF::ELFCLASS32, ELF::ELFDATA2LSB, ELF::EV_CURRENT};
   File.putBytes(0, Ident);
   File.put16(16, ELF::ET_EXEC);
   File.put16(18, EM_TRAX);
@@ -205,15 +236,19 @@ bool Linker::writeExecutable() {
   File.put16(50, NumSections - 1);
 
   std::vector<ProgramHeader> Segments;
-  Segments.push_back({ELF::PT_LOAD, Text->FileOffset, Text->Address, Text->Size, Text->Size,
-                      ELF::PF_R | ELF::PF_X, Text->Alignment});
+  Segments.push_back({ELF::PT_LOAD, Text->FileOffset, Text->Address, Text->Size,
+                      Text->Size, ELF::PF_R | ELF::PF_X, Text->Alignment});
   if (Rodata->Size)
-    Segments.push_back({ELF::PT_LOAD, Rodata->FileOffset, Rodata->Address, Rodata->Size,
-                        Rodata->Size, ELF::PF_R, Rodata->Alignment});
+    Segments.push_back({ELF::PT_LOAD, Rodata->FileOffset, Rodata->Address,
+                        Rodata->Size, Rodata->Size, ELF::PF_R,
+                        Rodata->Alignment});
   if (Data->Size || Bss->Size) {
     uint32_t Start = Data->Size ? Data->Address : Bss->Address;
-    uint32_t End = Bss->Size ? Bss->Address + Bss->Size : Data->Address + Data->Size;
-    uint32_t Offset = Data->Size ? Data->FileOffset : congruentOffset(Cursor, Start, LocalAlignment);
+    uint32_t End =
+        Bss->Size ? Bss->Address + Bss->Size : Data->Address + Data->Size;
+    uint32_t Offset = Data->Size
+                          ? Data->FileOffset
+                          : congruentOffset(Cursor, Start, LocalAlignment);
     Segments.push_back({ELF::PT_LOAD, Offset, Start, Data->Size, End - Start,
                         ELF::PF_R | ELF::PF_W, LocalAlignment});
   }
@@ -234,16 +269,19 @@ bool Linker::writeExecutable() {
     if (P.Header.Type != ELF::SHT_NOBITS)
       File.putBytes(P.Header.Offset, P.Contents);
   File.putBytes(SymtabHeader.Offset, Symtab.Bytes);
-  File.putBytes(StrtabHeader.Offset, ArrayRef<uint8_t>(
-                                         reinterpret_cast<const uint8_t *>(Names.Bytes.data()),
-                                         Names.Bytes.size()));
+  File.putBytes(
+      StrtabHeader.Offset,
+      ArrayRef<uint8_t>(reinterpret_cast<const uint8_t *>(Names.Bytes.data()),
+                        Names.Bytes.size()));
   File.putBytes(ShstrtabHeader.Offset,
-                ArrayRef<uint8_t>(reinterpret_cast<const uint8_t *>(SectionNames.Bytes.data()),
+                ArrayRef<uint8_t>(reinterpret_cast<const uint8_t *>(
+                                      SectionNames.Bytes.data()),
                                   SectionNames.Bytes.size()));
   auto PutHeader = [&](unsigned Index, const SectionHeader &H) {
     uint32_t At = SectionTable + Index * ShdrSize;
-    const uint32_t Fields[] = {H.Name, H.Type, H.Flags, H.Address, H.Offset,
-                               H.Size, H.Link, H.Info,  H.Alignment, H.EntrySize};
+    const uint32_t Fields[] = {H.Name,      H.Type,     H.Flags, H.Address,
+                               H.Offset,    H.Size,     H.Link,  H.Info,
+                               H.Alignment, H.EntrySize};
     for (unsigned F = 0; F < 10; ++F)
       File.put32(At + 4 * F, Fields[F]);
   };
@@ -257,17 +295,21 @@ bool Linker::writeExecutable() {
   std::error_code EC;
   raw_fd_ostream OS(Options.OutputPath, EC, sys::fs::OF_None);
   if (EC) {
-    Diag.error("cannot open output file " + Options.OutputPath + ": " + EC.message());
+    Diag.error("cannot open output file " + Options.OutputPath + ": " +
+               EC.message());
     return false;
   }
-  OS.write(reinterpret_cast<const char *>(File.Bytes.data()), File.Bytes.size());
+  OS.write(reinterpret_cast<const char *>(File.Bytes.data()),
+           File.Bytes.size());
   OS.close();
   if (OS.has_error()) {
-    Diag.error("cannot write output file " + Options.OutputPath + ": " + OS.error().message());
+    Diag.error("cannot write output file " + Options.OutputPath + ": " +
+               OS.error().message());
     OS.clear_error();
     return false;
   }
-  sys::fs::setPermissions(Options.OutputPath, sys::fs::all_read | sys::fs::all_exe |
+  sys::fs::setPermissions(Options.OutputPath, sys::fs::all_read |
+                                                  sys::fs::all_exe |
                                                   sys::fs::owner_write);
   return true;
 }

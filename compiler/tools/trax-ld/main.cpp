@@ -1,5 +1,5 @@
-// trax-ld: links TRaX ELF32 relocatable objects and static archives into an executable for
-// trax-sim. See docs/tools.md.
+// trax-ld: links TRaX ELF32 relocatable objects and static archives into an
+// executable for trax-sim. See docs/tools.md.
 #include "Linker.h"
 
 #include <CLI/CLI.hpp>
@@ -9,18 +9,24 @@
 using namespace traxld;
 
 int main(int argc, char **argv) {
-  CLI::App App{"trax-ld: links TRaX objects (.o) and archives (.a) into an executable"};
+  CLI::App App{
+      "trax-ld: links TRaX objects (.o) and archives (.a) into an executable"};
   LinkOptions Options;
   std::vector<std::string> Inputs;
   std::vector<std::string> LibraryPaths, Libraries;
   App.add_option("inputs", Inputs, "object files and archives")->required();
-  App.add_option("-o,--output", Options.OutputPath, "output executable")->capture_default_str();
-  App.add_option("-e,--entry", Options.Entry, "entry symbol")->capture_default_str();
-  App.add_option("-L,--library-path", LibraryPaths, "directory searched for -l libraries");
-  App.add_option("-l,--library", Libraries, "links lib<name>.a from a -L directory");
+  App.add_option("-o,--output", Options.OutputPath, "output executable")
+      ->capture_default_str();
+  App.add_option("-e,--entry", Options.Entry, "entry symbol")
+      ->capture_default_str();
+  App.add_option("-L,--library-path", LibraryPaths,
+                 "directory searched for -l libraries");
+  App.add_option("-l,--library", Libraries,
+                 "links lib<name>.a from a -L directory");
   App.add_flag("--gc-sections", Options.GcSections,
                "removes sections not reachable from the entry point");
-  App.add_option("--text-base", Options.TextBase, "instruction-memory address of .text")
+  App.add_option("--text-base", Options.TextBase,
+                 "instruction-memory address of .text")
       ->capture_default_str();
   App.add_option("--local-store-size", Options.LocalStoreSize,
                  "local store size the .rodata/.data/.bss image must fit in")
@@ -31,7 +37,8 @@ int main(int argc, char **argv) {
     return App.exit(E);
   }
   if (Options.TextBase % 4) {
-    llvm::errs() << "trax-ld: error: --text-base 0x" << llvm::Twine::utohexstr(Options.TextBase)
+    llvm::errs() << "trax-ld: error: --text-base 0x"
+                 << llvm::Twine::utohexstr(Options.TextBase)
                  << " is not a multiple of 4\n";
     return 1;
   }
@@ -46,8 +53,8 @@ int main(int argc, char **argv) {
       }
     }
     if (Found.empty()) {
-      llvm::errs() << "trax-ld: error: cannot find library -l" << Name << " (lib" << Name
-                   << ".a in the -L directories)\n";
+      llvm::errs() << "trax-ld: error: cannot find library -l" << Name
+                   << " (lib" << Name << ".a in the -L directories)\n";
       return 1;
     }
     Inputs.push_back(Found);

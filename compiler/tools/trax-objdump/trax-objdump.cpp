@@ -1,6 +1,7 @@
-// trax-objdump: shows TRaX objects and executables: -d disassembly (with symbols, and with
-// relocations under -r), -h sections, -r relocations, -t symbols, -p ELF and program
-// headers. Malformed files get an error naming the file and what is wrong.
+// trax-objdump: shows TRaX objects and executables: -d disassembly (with
+// symbols, and with relocations under -r), -h sections, -r relocations, -t
+// symbols, -p ELF and program headers. Malformed files get an error naming the
+// file and what is wrong.
 #include <CLI/CLI.hpp>
 
 #include "llvm/ADT/StringExtras.h"
@@ -34,17 +35,18 @@ namespace {
 constexpr uint16_t EM_TRAX = 0x5452;
 
 const char *relocationName(uint32_t Type) {
-  static const char *Names[] = {"R_TRAX_NONE",  "R_TRAX_32",     "R_TRAX_HI20",
-                                "R_TRAX_LO12",  "R_TRAX_BRANCH", "R_TRAX_JUMP"};
+  static const char *Names[] = {"R_TRAX_NONE", "R_TRAX_32",     "R_TRAX_HI20",
+                                "R_TRAX_LO12", "R_TRAX_BRANCH", "R_TRAX_JUMP"};
   return Type < std::size(Names) ? Names[Type] : "R_TRAX_<unknown>";
 }
 
 struct Options {
-  bool Disassemble = false, Sections = false, Relocations = false, Symbols = false,
-       Headers = false, NoRawWords = false;
+  bool Disassemble = false, Sections = false, Relocations = false,
+       Symbols = false, Headers = false, NoRawWords = false;
 };
 
-// Disassembles with the backend's MC layer (TableGen decoder and instruction printer).
+// Disassembles with the backend's MC layer (TableGen decoder and instruction
+// printer).
 class Disassembler {
 public:
   bool init(std::string &Error) {
@@ -60,9 +62,11 @@ public:
       Error = "the TRaX target description is incomplete";
       return false;
     }
-    Ctx = std::make_unique<MCContext>(Triple(TripleName), MAI.get(), MRI.get(), STI.get());
+    Ctx = std::make_unique<MCContext>(Triple(TripleName), MAI.get(), MRI.get(),
+                                      STI.get());
     DisAsm.reset(T->createMCDisassembler(*STI, *Ctx));
-    Printer.reset(T->createMCInstPrinter(Triple(TripleName), 0, *MAI, *MII, *MRI));
+    Printer.reset(
+        T->createMCInstPrinter(Triple(TripleName), 0, *MAI, *MII, *MRI));
     if (!DisAsm || !Printer) {
       Error = "the TRaX target has no disassembler or instruction printer";
       return false;
@@ -76,7 +80,8 @@ public:
     uint8_t Bytes[4] = {uint8_t(Word), uint8_t(Word >> 8), uint8_t(Word >> 16),
                         uint8_t(Word >> 24)};
     uint64_t Size;
-    if (DisAsm->getInstruction(Inst, Size, Bytes, Address, nulls()) != MCDisassembler::Success)
+    if (DisAsm->getInstruction(Inst, Size, Bytes, Address, nulls()) !=
+        MCDisassembler::Success)
       return false;
     Text.clear();
     raw_string_ostream OS(Text);
@@ -101,8 +106,8 @@ private:
 
 class Dumper {
 public:
-  Dumper(const std::string &Path, const ELF32LEObjectFile &Obj, const Options &Opts,
-         Disassembler *DisAsm)
+  Dumper(const std::string &Path, const ELF32LEObjectFile &Obj,
+         const Options &Opts, Disassembler *DisAsm)
       : Path(Path), Obj(Obj), Opts(Opts), DisAsm(DisAsm) {}
 
   bool run() {
@@ -129,8 +134,9 @@ private:
   }
   bool error(Error E) { return error(toString(std::move(E))); }
 
-  // LLVM's ELFObjectFile reports some malformed tables with report_fatal_error (an abort)
-  // when iterated; check them with the error-returning ELFFile interface first.
+  // LLVM's ELFObjectFile reports some malformed tables with report_fatal_error
+  // (an abort) when iterated; check them with the error-returning ELFFile
+  // interface first.
   bool validate() {
     const auto &File = Obj.getELFFile();
     auto SectionsOrErr = File.sections();
@@ -152,20 +158,26 @@ private:
         for (const auto &Sym : *Symbols) {
           if (auto Name = Sym.getName(*Strtab); !Name)
             return error(Where + ": " + toString(Name.takeError()));
-          if (Sym.st_shndx >= Sections.size() && Sym.st_shndx < ELF::SHN_LORESERVE)
-            return error(Where + ": a symbol has section index " + Twine(Sym.st_shndx) +
-                         " past the " + Twine(Sections.size()) + " sections");
+          if (Sym.st_shndx >= Sections.size() &&
+              Sym.st_shndx < ELF::SHN_LORESERVE)
+            return error(Where + ": a symbol has section index " +
+                         Twine(Sym.st_shndx) + " past the " +
+                         Twine(Sections.size()) + " sections");
           if (Sym.st_shndx == ELF::SHN_XINDEX)
             return error(Where + ": SHN_XINDEX symbols are not supported");
         }
       }
       if (Shdr.sh_type == ELF::SHT_REL)
-        return error(Where + ": SHT_REL relocations are not used by TRaX (expected SHT_RELA)");
+        return error(
+            Where +
+            ": SHT_REL relocations are not used by TRaX (expected SHT_RELA)");
       if (Shdr.sh_type == ELF::SHT_RELA) {
-        if (Shdr.sh_info >= Sections.size() || Shdr.sh_link >= Sections.size() ||
+        if (Shdr.sh_info >= Sections.size() ||
+            Shdr.sh_link >= Sections.size() ||
             Sections[Shdr.sh_link].sh_type != ELF::SHT_SYMTAB)
-          return error(Where + ": relocation section with bad sh_info " + Twine(Shdr.sh_info) +
-                       " or sh_link " + Twine(Shdr.sh_link));
+          return error(Where + ": relocation section with bad sh_info " +
+                       Twine(Shdr.sh_info) + " or sh_link " +
+                       Twine(Shdr.sh_link));
         auto Relas = File.relas(Shdr);
         if (!Relas)
           return error(Where + ": " + toString(Relas.takeError()));
@@ -175,8 +187,8 @@ private:
         for (const auto &R : *Relas)
           if (R.getSymbol(false) >= Symbols->size())
             return error(Where + ": a relocation refers to symbol " +
-                         Twine(R.getSymbol(false)) + " past the " + Twine(Symbols->size()) +
-                         " symbols");
+                         Twine(R.getSymbol(false)) + " past the " +
+                         Twine(Symbols->size()) + " symbols");
       }
       if (Shdr.sh_type != ELF::SHT_NOBITS && Shdr.sh_type != ELF::SHT_NULL)
         if (auto Contents = File.getSectionContents(Shdr); !Contents)
@@ -187,8 +199,12 @@ private:
 
   bool headers() {
     const auto &H = Obj.getELFFile().getHeader();
-    outs() << "\nELF header:\n  type " << (H.e_type == ELF::ET_EXEC ? "EXEC" : H.e_type == ELF::ET_REL ? "REL" : "other")
-           << ", entry " << format_hex(H.e_entry, 10) << ", flags " << format_hex(H.e_flags, 6);
+    outs() << "\nELF header:\n  type "
+           << (H.e_type == ELF::ET_EXEC  ? "EXEC"
+               : H.e_type == ELF::ET_REL ? "REL"
+                                         : "other")
+           << ", entry " << format_hex(H.e_entry, 10) << ", flags "
+           << format_hex(H.e_flags, 6);
     if (H.e_flags & 1)
       outs() << " fma";
     if (H.e_flags & 2)
@@ -199,11 +215,15 @@ private:
       return error(PhdrsOrErr.takeError());
     for (const auto &P : *PhdrsOrErr) {
       outs() << "  " << (P.p_type == ELF::PT_LOAD ? "LOAD" : "OTHER") << " off "
-             << format_hex(P.p_offset, 10) << " vaddr " << format_hex(P.p_vaddr, 10)
-             << " filesz " << format_hex(P.p_filesz, 10) << " memsz "
-             << format_hex(P.p_memsz, 10) << " flags " << ((P.p_flags & ELF::PF_R) ? "r" : "-")
-             << ((P.p_flags & ELF::PF_W) ? "w" : "-") << ((P.p_flags & ELF::PF_X) ? "x" : "-")
-             << ((P.p_flags & ELF::PF_X) ? "  (instruction memory)" : "  (local store image)")
+             << format_hex(P.p_offset, 10) << " vaddr "
+             << format_hex(P.p_vaddr, 10) << " filesz "
+             << format_hex(P.p_filesz, 10) << " memsz "
+             << format_hex(P.p_memsz, 10) << " flags "
+             << ((P.p_flags & ELF::PF_R) ? "r" : "-")
+             << ((P.p_flags & ELF::PF_W) ? "w" : "-")
+             << ((P.p_flags & ELF::PF_X) ? "x" : "-")
+             << ((P.p_flags & ELF::PF_X) ? "  (instruction memory)"
+                                         : "  (local store image)")
              << "\n";
     }
     return true;
@@ -216,9 +236,13 @@ private:
       Expected<StringRef> Name = S.getName();
       if (!Name)
         return error(Name.takeError());
-      std::string Type = S.isText() ? "TEXT" : S.isBSS() ? "BSS" : S.isData() ? "DATA" : "";
+      std::string Type = S.isText()   ? "TEXT"
+                         : S.isBSS()  ? "BSS"
+                         : S.isData() ? "DATA"
+                                      : "";
       outs() << format("%3u %-20s %08" PRIx64 " %08" PRIx64 " %s\n", Index++,
-                       Name->str().c_str(), S.getSize(), S.getAddress(), Type.c_str());
+                       Name->str().c_str(), S.getSize(), S.getAddress(),
+                       Type.c_str());
     }
     return true;
   }
@@ -261,16 +285,17 @@ private:
       else if (*Sec != Obj.section_end())
         if (Expected<StringRef> N = (*Sec)->getName())
           SecName = N->str();
-      char Binding = Sym.getBinding() == ELF::STB_LOCAL ? 'l'
+      char Binding = Sym.getBinding() == ELF::STB_LOCAL  ? 'l'
                      : Sym.getBinding() == ELF::STB_WEAK ? 'w'
-                                                          : 'g';
+                                                         : 'g';
       char Type = Sym.getELFType() == ELF::STT_FUNC      ? 'F'
                   : Sym.getELFType() == ELF::STT_OBJECT  ? 'O'
                   : Sym.getELFType() == ELF::STT_SECTION ? 'S'
                   : Sym.getELFType() == ELF::STT_FILE    ? 'f'
                                                          : ' ';
-      outs() << format("%08" PRIx64 " %c %c %-12s %08" PRIx64 " %s\n", *Value, Binding, Type,
-                       SecName.c_str(), Sym.getSize(), Name.c_str());
+      outs() << format("%08" PRIx64 " %c %c %-12s %08" PRIx64 " %s\n", *Value,
+                       Binding, Type, SecName.c_str(), Sym.getSize(),
+                       Name.c_str());
     }
     return true;
   }
@@ -301,8 +326,9 @@ private:
         else
           consumeError(A.takeError());
         if (Addend)
-          Rel.Target += (Addend < 0 ? "-0x" : "+0x") +
-                        utohexstr(Addend < 0 ? -uint64_t(Addend) : uint64_t(Addend));
+          Rel.Target +=
+              (Addend < 0 ? "-0x" : "+0x") +
+              utohexstr(Addend < 0 ? -uint64_t(Addend) : uint64_t(Addend));
         Out[(*Target)->getIndex()].push_back(Rel);
       }
     }
@@ -320,10 +346,11 @@ private:
       Expected<StringRef> Name = S.getName();
       if (!Name)
         return error(Name.takeError());
-      outs() << "\nRELOCATION RECORDS FOR [" << *Name << "]:\nOFFSET   TYPE           VALUE\n";
+      outs() << "\nRELOCATION RECORDS FOR [" << *Name
+             << "]:\nOFFSET   TYPE           VALUE\n";
       for (const Reloc &R : It->second)
-        outs() << format("%08" PRIx64 " %-14s %s\n", R.Offset, relocationName(R.Type),
-                         R.Target.c_str());
+        outs() << format("%08" PRIx64 " %-14s %s\n", R.Offset,
+                         relocationName(R.Type), R.Target.c_str());
     }
     return true;
   }
@@ -342,14 +369,16 @@ private:
       Expected<StringRef> Contents = S.getContents();
       if (!Contents)
         return error(Contents.takeError());
-      // Symbols of this section by address (functions first when names share one).
+      // Symbols of this section by address (functions first when names share
+      // one).
       std::multimap<uint64_t, std::string> Labels;
       std::map<uint64_t, std::string> Targets;
       for (const ELFSymbolRef Sym : Obj.symbols()) {
         Expected<section_iterator> Sec = Sym.getSection();
         if (!Sec)
           return error(Sec.takeError());
-        if (*Sec == Obj.section_end() || **Sec != S || Sym.getELFType() == ELF::STT_SECTION)
+        if (*Sec == Obj.section_end() || **Sec != S ||
+            Sym.getELFType() == ELF::STT_SECTION)
           continue;
         std::string SymName;
         Expected<uint64_t> Address = Sym.getAddress();
@@ -370,10 +399,13 @@ private:
         uint64_t Address = Base + Offset;
         auto [First, Last] = Labels.equal_range(Address);
         for (auto L = First; L != Last; ++L)
-          outs() << "\n" << format("%08" PRIx64, Address) << " <" << L->second << ">:\n";
+          outs() << "\n"
+                 << format("%08" PRIx64, Address) << " <" << L->second
+                 << ">:\n";
         if (Offset + 4 > Bytes.size()) {
-          outs() << format("%8" PRIx64 ":  ", Address) << "<truncated: "
-                 << Bytes.size() - Offset << " trailing bytes>\n";
+          outs() << format("%8" PRIx64 ":  ", Address)
+                 << "<truncated: " << Bytes.size() - Offset
+                 << " trailing bytes>\n";
           break;
         }
         uint32_t Word = support::endian::read32le(Bytes.data() + Offset);
@@ -401,8 +433,8 @@ private:
         if (SectionRelocs)
           for (const Reloc &R : *SectionRelocs)
             if (R.Offset == Offset || (Executable && R.Offset == Address))
-              outs() << format("\t\t%08" PRIx64 ":  ", R.Offset) << relocationName(R.Type)
-                     << "\t" << R.Target << "\n";
+              outs() << format("\t\t%08" PRIx64 ":  ", R.Offset)
+                     << relocationName(R.Type) << "\t" << R.Target << "\n";
       }
     }
     return true;
@@ -417,25 +449,32 @@ private:
 } // namespace
 
 int main(int argc, char **argv) {
-  CLI::App App{"trax-objdump: shows TRaX objects and executables (docs/tools.md)"};
-  App.set_help_flag("--help", "prints this help message and exits"); // -h is the sections
+  CLI::App App{
+      "trax-objdump: shows TRaX objects and executables (docs/tools.md)"};
+  App.set_help_flag("--help",
+                    "prints this help message and exits"); // -h is the sections
   Options Opts;
   std::vector<std::string> Inputs;
   App.add_option("inputs", Inputs, "objects and executables")->required();
-  App.add_flag("-d,--disassemble", Opts.Disassemble, "disassembles executable sections");
+  App.add_flag("-d,--disassemble", Opts.Disassemble,
+               "disassembles executable sections");
   App.add_flag("-h,--section-headers", Opts.Sections, "lists the sections");
-  App.add_flag("-r,--reloc", Opts.Relocations, "lists relocations (inline with -d)");
+  App.add_flag("-r,--reloc", Opts.Relocations,
+               "lists relocations (inline with -d)");
   App.add_flag("-t,--syms", Opts.Symbols, "lists the symbol table");
-  App.add_flag("-p,--private-headers", Opts.Headers, "shows the ELF and program headers");
-  App.add_flag("--no-show-raw-insn", Opts.NoRawWords, "leaves out the instruction words");
+  App.add_flag("-p,--private-headers", Opts.Headers,
+               "shows the ELF and program headers");
+  App.add_flag("--no-show-raw-insn", Opts.NoRawWords,
+               "leaves out the instruction words");
   try {
     App.parse(argc, argv);
   } catch (const CLI::ParseError &E) {
     return App.exit(E);
   }
-  if (!Opts.Disassemble && !Opts.Sections && !Opts.Relocations && !Opts.Symbols &&
-      !Opts.Headers) {
-    errs() << "trax-objdump: error: nothing to show: give at least one of -d, -h, -r, -t, -p\n";
+  if (!Opts.Disassemble && !Opts.Sections && !Opts.Relocations &&
+      !Opts.Symbols && !Opts.Headers) {
+    errs() << "trax-objdump: error: nothing to show: give at least one of -d, "
+              "-h, -r, -t, -p\n";
     return 1;
   }
 
@@ -452,17 +491,19 @@ int main(int argc, char **argv) {
   }
   bool Ok = true;
   for (const std::string &Path : Inputs) {
-    Expected<OwningBinary<ObjectFile>> BinaryOrErr = ObjectFile::createObjectFile(Path);
+    Expected<OwningBinary<ObjectFile>> BinaryOrErr =
+        ObjectFile::createObjectFile(Path);
     if (!BinaryOrErr) {
-      errs() << "trax-objdump: error: " << Path << ": " << toString(BinaryOrErr.takeError())
-             << "\n";
+      errs() << "trax-objdump: error: " << Path << ": "
+             << toString(BinaryOrErr.takeError()) << "\n";
       Ok = false;
       continue;
     }
     auto *Obj = dyn_cast<ELF32LEObjectFile>(BinaryOrErr->getBinary());
     if (!Obj || Obj->getELFFile().getHeader().e_machine != EM_TRAX) {
       errs() << "trax-objdump: error: " << Path
-             << ": not a TRaX file (expected ELF32 little-endian, e_machine 0x5452)\n";
+             << ": not a TRaX file (expected ELF32 little-endian, e_machine "
+                "0x5452)\n";
       Ok = false;
       continue;
     }
