@@ -70,6 +70,11 @@ public:
                                          Type *Ty) const override {
     return true;
   }
+  // Compare results are 0/1 in registers: or/and-ing them is one instruction, and
+  // a select sequence would be one branch diamond per condition.
+  bool shouldNormalizeToSelectSequence(LLVMContext &, EVT) const override {
+    return false;
+  }
   bool isCheapToSpeculateCttz(Type *Ty) const override { return false; }
   bool isCheapToSpeculateCtlz(Type *Ty) const override { return false; }
 

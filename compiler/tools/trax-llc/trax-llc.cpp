@@ -13,6 +13,7 @@
 #include "llvm/Bitcode/BitcodeWriter.h"
 #include "llvm/CodeGen/CommandFlags.h"
 #include "llvm/IR/DiagnosticInfo.h"
+#include "llvm/IR/LLVMRemarkStreamer.h"
 #include "llvm/IR/DiagnosticPrinter.h"
 #include "llvm/IR/LLVMContext.h"
 #include "llvm/IR/LegacyPassManager.h"
@@ -52,6 +53,15 @@ static cl::opt<bool> RunIROpt(
     "opt-ir", cl::desc("Run LLVM's -O<n> IR pipeline with the TRaX target first"));
 static cl::opt<bool> EmitIR("emit-ir",
                             cl::desc("Write the (optimised) IR as text, not code"));
+
+static cl::opt<std::string>
+    RemarksFilename("pass-remarks-output",
+                    cl::desc("Write optimization remarks (YAML) to this file"),
+                    cl::value_desc("filename"));
+static cl::opt<std::string>
+    RemarksPasses("pass-remarks-filter",
+                  cl::desc("Only record remarks of passes matching this regex"),
+                  cl::value_desc("regex"));
 
 static const char *const TRaXTriple = "trax-unknown-elf";
 static const char *const TRaXDataLayout = "e-m:e-p:32:32-i64:64-n32-S128";
@@ -94,6 +104,12 @@ int main(int argc, char **argv) {
   TRaXDiagnosticHandler *Diags = Handler.get();
   Context.setDiagnosticHandler(std::move(Handler));
 
+  Expected<std::unique_ptr<ToolOutputFile>> RemarksFile =
+      setupLLVMOptimizationRemarks(Context, RemarksFilename, RemarksPasses,
+                                   "yaml", /*RemarksWithHotness=*/false);
+  if (Error E = RemarksFile.takeError())
+    return fail(toString(std::move(E)));
+
   SMDiagnostic Err;
   std::unique_ptr<Module> M = parseIRFile(InputFilename, Err, Context);
   if (!M) {
@@ -120,6 +136,8 @@ int main(int argc, char **argv) {
   if (!T)
     return fail(Error);
   TargetOptions Options = codegen::InitTargetOptionsFromCodeGenFlags(TT);
+  // Comments on spills, reloads and loops in the assembly, as llc writes them.
+  Options.MCOptions.AsmVerbose = true;
   std::unique_ptr<TargetMachine> TM(T->createTargetMachine(
       TT.str(), codegen::getCPUStr(), codegen::getFeaturesStr(), Options,
       codegen::getExplicitRelocModel(), codegen::getExplicitCodeModel(), *OL));
@@ -173,5 +191,7 @@ int main(int argc, char **argv) {
   if (Diags->HasError)
     return 1;
   Out->keep();
+  if (*RemarksFile)
+    (*RemarksFile)->keep();
   return 0;
 }
