@@ -1,0 +1,37 @@
+// Secondary-ray origins that cannot re-hit the surface they leave (Wachter and
+// Binder, "A Fast and Robust Method for Avoiding Self-Intersection", Ray
+// Tracing Gems ch. 6): the hit point moves along the normal by a fixed number
+// of ulps, which scales with the coordinate's magnitude, so no scene-dependent
+// epsilon is needed. Near the origin, where ulps are tiny, a small float offset
+// is used instead.
+#pragma once
+
+#include "trax/geometry.hpp"
+
+namespace trax::rt {
+
+namespace detail {
+// Below this magnitude a coordinate moves by a float offset, not ulps.
+inline constexpr float offsetOriginLimit = 1.0f / 32.0f;
+inline constexpr float offsetFloatScale = 1.0f / 65536.0f;
+// Ulps moved per unit of normal component.
+inline constexpr float offsetIntScale = 256.0f;
+
+TRAX_ALWAYS_INLINE float offsetCoordinate(float p, float n) {
+  int ulps = static_cast<int>(offsetIntScale * n);
+  int bits = __builtin_bit_cast(int, p);
+  // Moving the bits away from zero grows |p|; toward zero shrinks it.
+  float moved = __builtin_bit_cast(float, bits + (p < 0.0f ? -ulps : ulps));
+  return trax::fabs(p) < offsetOriginLimit ? p + offsetFloatScale * n : moved;
+}
+} // namespace detail
+
+// `p` moved off its surface to the side `n` points to (n: the geometric normal,
+// unit length, on the side the new ray leaves from).
+TRAX_ALWAYS_INLINE Point offsetRayOrigin(const Point &p, const Vector &n) {
+  return {detail::offsetCoordinate(p.x, n.x),
+          detail::offsetCoordinate(p.y, n.y),
+          detail::offsetCoordinate(p.z, n.z)};
+}
+
+} // namespace trax::rt
