@@ -1,8 +1,9 @@
-// Speed of the cycle-level model (docs/timing.md "Speed"): the builder-made ray caster (primary
-// and shadow rays) on the Cornell box, 32 TMs x 32 TPs, 4 instruction caches x 16 banks per TM
-// (simtrax's course configuration), with 1 and 2 host threads. Checks that cycles, statistics
-// and the image are the same for both and that the image is the functional simulator's.
-// Run: ninja bench-timing (or build/bin/trax-bench-timing [width height [config-file|-
+// Speed of the cycle-level model (docs/timing.md "Speed"): the builder-made ray
+// caster (primary and shadow rays) on the Cornell box, 32 TMs x 32 TPs, 4
+// instruction caches x 16 banks per TM (simtrax's course configuration), with 1
+// and 2 host threads. Checks that cycles, statistics and the image are the same
+// for both and that the image is the functional simulator's. Run: ninja
+// bench-timing (or build/bin/trax-bench-timing [width height [config-file|-
 // [host-threads]]]).
 #include "RayCastProgram.h"
 
@@ -20,7 +21,8 @@ using namespace trax;
 
 namespace {
 
-MemoryImage cornellImage(uint32_t width, uint32_t height, const sim::ChipConfig &chip) {
+MemoryImage cornellImage(uint32_t width, uint32_t height,
+                         const sim::ChipConfig &chip) {
   MemoryImage image;
   sim::addFrameBuffer(image, width, height, chip.tms);
   scene::SceneOptions options;
@@ -49,7 +51,8 @@ int main(int argc, char **argv) {
     config.icache = {4, 16, 2};
   }
   sim::ChipConfig chip; // 32 x 32
-  const sim::Program program = timing::bench::rayCastProgram().program("raycast");
+  const sim::Program program =
+      timing::bench::rayCastProgram().program("raycast");
   const MemoryImage image = cornellImage(width, height, chip);
   const uint32_t fb = image.slot(TRAX_START_FB), fbWords = width * height * 3;
 
@@ -65,12 +68,13 @@ int main(int argc, char **argv) {
     for (uint32_t k = 0; k < fbWords; ++k)
       reference[k] = functional.readGlobal(fb + k);
   }
-  std::printf("ray cast (primary + shadow) of the Cornell box, %ux%u, %u TMs x %u TPs, "
-              "%u icaches x %u banks per TM, %s DRAM\n",
-              width, height, chip.tms, chip.tps, config.icache.count, config.icache.banks,
-              config.dram.flat ? "flat" : "banked");
-  std::printf("%-13s %12s %14s %10s %10s %12s %14s\n", "host threads", "cycles", "instructions",
-              "wall s", "CPU s", "M instr/s", "M instr/CPU-s");
+  std::printf(
+      "ray cast (primary + shadow) of the Cornell box, %ux%u, %u TMs x %u TPs, "
+      "%u icaches x %u banks per TM, %s DRAM\n",
+      width, height, chip.tms, chip.tps, config.icache.count,
+      config.icache.banks, config.dram.flat ? "flat" : "banked");
+  std::printf("%-13s %12s %14s %10s %10s %12s %14s\n", "host threads", "cycles",
+              "instructions", "wall s", "CPU s", "M instr/s", "M instr/CPU-s");
   int status = 0;
   std::optional<nlohmann::json> first;
   std::vector<unsigned> threadCounts{1, 2};
@@ -88,11 +92,15 @@ int main(int argc, char **argv) {
     }
     const timing::TimingStats &s = r.stats;
     std::printf("%-13u %12llu %14llu %10.3f %10.3f %12.2f %14.2f\n", threads,
-                (unsigned long long)s.cycles, (unsigned long long)s.total.issued, s.hostSeconds,
-                cpu, s.total.issued / s.hostSeconds / 1e6, s.total.issued / cpu / 1e6);
+                (unsigned long long)s.cycles,
+                (unsigned long long)s.total.issued, s.hostSeconds, cpu,
+                s.total.issued / s.hostSeconds / 1e6,
+                s.total.issued / cpu / 1e6);
     for (uint32_t k = 0; k < fbWords; ++k)
       if (machine.readGlobal(fb + k) != reference[k]) {
-        std::fprintf(stderr, "error: the image differs from the functional simulator's\n");
+        std::fprintf(
+            stderr,
+            "error: the image differs from the functional simulator's\n");
         status = 1;
         break;
       }
@@ -102,7 +110,9 @@ int main(int argc, char **argv) {
       first = j;
       std::fputs(timing::timingSummary(s, config).c_str(), stdout);
     } else if (j != *first) {
-      std::fprintf(stderr, "error: statistics differ between 1 and %u host threads\n", threads);
+      std::fprintf(stderr,
+                   "error: statistics differ between 1 and %u host threads\n",
+                   threads);
       status = 1;
     }
   }

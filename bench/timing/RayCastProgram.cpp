@@ -9,23 +9,25 @@ using sim::ProgramBuilder;
 
 namespace {
 
-// Registers (no calling convention is needed beyond ra and sp: one leaf subroutine).
+// Registers (no calling convention is needed beyond ra and sp: one leaf
+// subroutine).
 constexpr unsigned RA = 1, SP = 2, ZERO = 0;
 constexpr unsigned Pixel = 4, X = 5, Y = 6;
-constexpr unsigned T0 = 12; // t0..t23 = 12..35: temporaries
-constexpr unsigned O0 = 36, O1 = 37, O2 = 38;          // ray origin
+constexpr unsigned T0 = 12;                   // t0..t23 = 12..35: temporaries
+constexpr unsigned O0 = 36, O1 = 37, O2 = 38; // ray origin
 constexpr unsigned StackBase = 39;
-constexpr unsigned D0 = 40, D1 = 41, D2 = 42;          // ray direction
-constexpr unsigned I0 = 43, I1 = 44, I2 = 45;          // 1 / direction
+constexpr unsigned D0 = 40, D1 = 41, D2 = 42; // ray direction
+constexpr unsigned I0 = 43, I1 = 44, I2 = 45; // 1 / direction
 constexpr unsigned TBest = 46, Hit = 47, Stack = 48, Node = 49;
 constexpr unsigned Width = 50, Pixels = 51, Fb = 52, Scene = 53, Mats = 54;
-constexpr unsigned InvW = 55, InvH = 56, Half = 57, Big = 58, Eps = 59, One = 60, Cam = 61;
+constexpr unsigned InvW = 55, InvH = 56, Half = 57, Big = 58, Eps = 59,
+                   One = 60, Cam = 61;
 constexpr unsigned Light = 62, Shade = 63;
 
 unsigned t(unsigned k) { return T0 + k; }
 
-// Closest hit of the ray (O, D) with t in (Eps, TBest): TBest and Hit (the triangle's word
-// address, 0 for none). Clobbers t0..t23, I0..I2, Stack, Node.
+// Closest hit of the ray (O, D) with t in (Eps, TBest): TBest and Hit (the
+// triangle's word address, 0 for none). Clobbers t0..t23, I0..I2, Stack, Node.
 void emitTraverse(ProgramBuilder &p, ProgramBuilder::Label entry) {
   p.bind(entry);
   p.mv(Hit, ZERO);
@@ -34,7 +36,8 @@ void emitTraverse(ProgramBuilder &p, ProgramBuilder::Label entry) {
   p.r(Op::FRCP, I2, D2);
   p.mv(Stack, StackBase);
   p.mv(Node, ZERO);
-  auto visit = p.newLabel(), pop = p.newLabel(), done = p.newLabel(), leaf = p.newLabel();
+  auto visit = p.newLabel(), pop = p.newLabel(), done = p.newLabel(),
+       leaf = p.newLabel();
   p.bind(visit);
   // Node address = Scene + 8 * Node.
   p.i(Op::SLLI, t(0), Node, 3);
@@ -58,8 +61,8 @@ void emitTraverse(ProgramBuilder &p, ProgramBuilder::Label entry) {
   p.r(Op::FMIN, t(10), t(10), TBest);
   p.r(Op::FLT, t(11), t(10), t(9));
   p.branch(Op::BNE, t(11), ZERO, pop); // missed the box
-  p.i(Op::LDG, t(12), t(0), 6);         // num_children
-  p.i(Op::LDG, t(13), t(0), 7);         // start_child
+  p.i(Op::LDG, t(12), t(0), 6);        // num_children
+  p.i(Op::LDG, t(13), t(0), 7);        // start_child
   p.branch(Op::BGE, t(12), ZERO, leaf);
   // Interior: visit the left child now, the right one later.
   p.i(Op::ADDI, t(14), t(13), 1);
@@ -79,8 +82,8 @@ void emitTraverse(ProgramBuilder &p, ProgramBuilder::Label entry) {
     p.r(Op::FSUB, t(6 + a), t(6 + a), t(a));
   }
   // pvec = D x e2 (t9..t11)
-  auto cross = [&](unsigned r, unsigned a0, unsigned a1, unsigned a2, unsigned b0, unsigned b1,
-                   unsigned b2, unsigned tmp) {
+  auto cross = [&](unsigned r, unsigned a0, unsigned a1, unsigned a2,
+                   unsigned b0, unsigned b1, unsigned b2, unsigned tmp) {
     p.r(Op::FMUL, r, a1, b2);
     p.r(Op::FMUL, tmp, a2, b1);
     p.r(Op::FSUB, r, r, tmp);
@@ -114,8 +117,9 @@ void emitTraverse(ProgramBuilder &p, ProgramBuilder::Label entry) {
   p.branch(Op::BNE, t(15), ZERO, nextTriangle);
   p.r(Op::FLT, t(15), One, t(17));
   p.branch(Op::BNE, t(15), ZERO, nextTriangle);
-  cross(t(9), t(0), t(1), t(2), t(3), t(4), t(5), t(15)); // qvec = tvec x e1 (t9..t11)
-  dot(t(18), D0, t(9), t(15));                            // v
+  cross(t(9), t(0), t(1), t(2), t(3), t(4), t(5),
+        t(15));                // qvec = tvec x e1 (t9..t11)
+  dot(t(18), D0, t(9), t(15)); // v
   p.r(Op::FMUL, t(18), t(18), t(16));
   p.r(Op::FLT, t(15), t(18), ZERO);
   p.branch(Op::BNE, t(15), ZERO, nextTriangle);
@@ -202,7 +206,8 @@ ProgramBuilder rayCastProgram() {
   p.mv(t(22), ZERO);
   p.mv(t(23), ZERO);
   p.branch(Op::BEQ, Hit, ZERO, store);
-  // Material Kd of the hit triangle (word 10: material id; Kd at words 4..6 of 25).
+  // Material Kd of the hit triangle (word 10: material id; Kd at words 4..6 of
+  // 25).
   p.i(Op::LDG, t(0), Hit, 10);
   p.li(t(1), 25);
   p.r(Op::MUL, t(0), t(0), t(1));
@@ -213,7 +218,8 @@ ProgramBuilder rayCastProgram() {
   p.store(Op::SW, t(21), StackBase, -16); // kept over the shadow ray
   p.store(Op::SW, t(22), StackBase, -12);
   p.store(Op::SW, t(23), StackBase, -8);
-  // Shadow ray from the hit point to the light: O += t D, D = light - O, t in (eps, 1).
+  // Shadow ray from the hit point to the light: O += t D, D = light - O, t in
+  // (eps, 1).
   for (unsigned a = 0; a < 3; ++a) {
     p.r(Op::FMUL, t(0), D0 + a, TBest);
     p.r(Op::FADD, O0 + a, O0 + a, t(0));

@@ -13,11 +13,12 @@ CacheStats &CacheStats::operator+=(const CacheStats &o) {
 }
 
 CacheTags::CacheTags(const CacheConfig &config)
-    : lines_(config.enabled ? config.lines() : 1), indexMask_(static_cast<uint32_t>(lines_.size() - 1)),
+    : lines_(config.enabled ? config.lines() : 1),
+      indexMask_(static_cast<uint32_t>(lines_.size() - 1)),
       banks_(config.banks), log2LineWords_(config.log2LineWords) {}
 
-uint64_t BankSchedule::serve(uint32_t bank, uint32_t lineAddress, uint64_t arrival,
-                             CacheStats &stats) {
+uint64_t BankSchedule::serve(uint32_t bank, uint32_t lineAddress,
+                             uint64_t arrival, CacheStats &stats) {
   Bank &b = banks_[bank];
   if (b.lastLinePlusOne != 0 && arrival <= b.lastServe) {
     if (b.lastLinePlusOne == lineAddress + 1)

@@ -6,25 +6,32 @@
 namespace trax::timing {
 
 namespace {
-uint32_t cycles(double ns, double ghz) { return static_cast<uint32_t>(std::ceil(ns * ghz - 1e-9)); }
+uint32_t cycles(double ns, double ghz) {
+  return static_cast<uint32_t>(std::ceil(ns * ghz - 1e-9));
+}
 } // namespace
 
-DramModel::DramModel(const DramConfig &config, uint32_t lineBytes, double clockGHz)
+DramModel::DramModel(const DramConfig &config, uint32_t lineBytes,
+                     double clockGHz)
     : config_(config), lineBytes_(lineBytes),
       linesPerRow_(std::max(1u, config.rowBytes / lineBytes)),
-      cas_(cycles(config.tCasNs, clockGHz)), rcd_(cycles(config.tRcdNs, clockGHz)),
+      cas_(cycles(config.tCasNs, clockGHz)),
+      rcd_(cycles(config.tRcdNs, clockGHz)),
       rp_(cycles(config.tRpNs, clockGHz)),
       burst_(std::max(1u, cycles(lineBytes / config.channelGBps, clockGHz))),
       controller_(cycles(config.controllerNs, clockGHz)),
-      banks_(size_t(config.channels) * config.banksPerChannel), busFreeAt_(config.channels, 0),
-      stats_(config.channels) {}
+      banks_(size_t(config.channels) * config.banksPerChannel),
+      busFreeAt_(config.channels, 0), stats_(config.channels) {}
 
-uint64_t DramModel::access(uint32_t lineAddress, uint64_t arrival, bool isWrite) {
-  // Consecutive lines go to consecutive channels, then fill a row of one bank, then move on
-  // to the next bank: streams keep rows open and spread over every channel.
+uint64_t DramModel::access(uint32_t lineAddress, uint64_t arrival,
+                           bool isWrite) {
+  // Consecutive lines go to consecutive channels, then fill a row of one bank,
+  // then move on to the next bank: streams keep rows open and spread over every
+  // channel.
   const uint32_t channel = lineAddress % config_.channels;
   const uint32_t inChannel = lineAddress / config_.channels;
-  const uint32_t bankIndex = (inChannel / linesPerRow_) % config_.banksPerChannel;
+  const uint32_t bankIndex =
+      (inChannel / linesPerRow_) % config_.banksPerChannel;
   const int64_t row = inChannel / linesPerRow_ / config_.banksPerChannel;
   DramChannelStats &s = stats_[channel];
   if (config_.flat) {
@@ -49,7 +56,8 @@ uint64_t DramModel::access(uint32_t lineAddress, uint64_t arrival, bool isWrite)
   bank.openRow = row;
   const uint64_t busStart = std::max(columnDone, busFreeAt_[channel]);
   busFreeAt_[channel] = busStart + burst_;
-  bank.readyAt = busStart; // the bank takes its next column command once its data move
+  bank.readyAt =
+      busStart; // the bank takes its next column command once its data move
   s.busyCycles += burst_;
   const uint64_t done = busStart + burst_;
   if (isWrite) {

@@ -28,12 +28,14 @@ EpochPool::~EpochPool() {
 void EpochPool::claim(uint64_t epoch) {
   uint64_t t = ticket_.load(std::memory_order_acquire);
   for (;;) {
-    if ((t >> 32) != epoch || (t & 0xffffffffu) >= count_.load(std::memory_order_relaxed))
+    if ((t >> 32) != epoch ||
+        (t & 0xffffffffu) >= count_.load(std::memory_order_relaxed))
       return;
     if (!ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel,
                                        std::memory_order_acquire))
       continue;
-    (*item_.load(std::memory_order_relaxed))(static_cast<uint32_t>(t & 0xffffffffu));
+    (*item_.load(std::memory_order_relaxed))(
+        static_cast<uint32_t>(t & 0xffffffffu));
     done_.fetch_add(1, std::memory_order_acq_rel);
     t = ticket_.load(std::memory_order_acquire);
   }
@@ -45,7 +47,8 @@ void EpochPool::run(uint32_t count, const std::function<void(uint32_t)> &item) {
       item(k);
     return;
   }
-  // The previous epoch is complete (done_ == its count), so nobody reads these now.
+  // The previous epoch is complete (done_ == its count), so nobody reads these
+  // now.
   count_.store(count, std::memory_order_relaxed);
   item_.store(&item, std::memory_order_relaxed);
   done_.store(0, std::memory_order_relaxed);

@@ -23,8 +23,9 @@ TimingConfig::TimingConfig() {
   unit(Unit::BLT) = {1, 1};
   unit(Unit::BITWISE) = {1, 1};
   unit(Unit::DEBUG) = {1, 100};
-  // Not functional units in simtrax: the local store is private to each TP (count is
-  // ignored), global accesses are limited by the L1 banks, atomics by the chip-wide unit.
+  // Not functional units in simtrax: the local store is private to each TP
+  // (count is ignored), global accesses are limited by the L1 banks, atomics by
+  // the chip-wide unit.
   unit(Unit::LOCAL) = {1, 1};
   unit(Unit::GLOBAL) = {1, 1};
   unit(Unit::ATOMIC) = {4, 1};
@@ -38,13 +39,16 @@ void checkCache(const CacheConfig &c, const char *name) {
   if (!c.enabled)
     return;
   if (c.latency == 0)
-    throw TimingConfigError(std::string(name) + " latency must be at least 1 cycle");
+    throw TimingConfigError(std::string(name) +
+                            " latency must be at least 1 cycle");
   if (c.log2LineWords > 10)
     throw TimingConfigError(std::string(name) + " line size 2^" +
-                            std::to_string(c.log2LineWords) + " words is too large");
+                            std::to_string(c.log2LineWords) +
+                            " words is too large");
   if (!isPowerOfTwo(c.capacityWords) || c.capacityWords < c.lineWords())
-    throw TimingConfigError(std::string(name) + " capacity " + std::to_string(c.capacityWords) +
-                            " words must be a power of two of at least one line");
+    throw TimingConfigError(
+        std::string(name) + " capacity " + std::to_string(c.capacityWords) +
+        " words must be a power of two of at least one line");
   if (c.banks == 0 || c.banks > 1024)
     throw TimingConfigError(std::string(name) + " must have 1 to 1024 banks");
 }
@@ -55,9 +59,11 @@ void TimingConfig::validate() const {
   for (unsigned u = 0; u < NumUnits; ++u) {
     const char *name = isa::unitName(static_cast<isa::Unit>(u));
     if (units[u].latency == 0 || units[u].latency > 100000)
-      throw TimingConfigError(std::string(name) + " latency must be between 1 and 100000");
+      throw TimingConfigError(std::string(name) +
+                              " latency must be between 1 and 100000");
     if (units[u].count == 0 || units[u].count > 65535)
-      throw TimingConfigError(std::string(name) + " must have between 1 and 65535 units per TM");
+      throw TimingConfigError(std::string(name) +
+                              " must have between 1 and 65535 units per TM");
   }
   checkCache(l1, "L1");
   checkCache(l2, "L2");
@@ -69,28 +75,35 @@ void TimingConfig::validate() const {
     throw TimingConfigError("MEMORY latency must be at least 1 cycle");
   if (dram.channels == 0 || dram.channels > 1024 || dram.banksPerChannel == 0 ||
       dram.banksPerChannel > 1024)
-    throw TimingConfigError("DRAM needs 1 to 1024 channels and 1 to 1024 banks per channel");
+    throw TimingConfigError(
+        "DRAM needs 1 to 1024 channels and 1 to 1024 banks per channel");
   if (dram.rowBytes < 64 || !isPowerOfTwo(dram.rowBytes))
-    throw TimingConfigError("DRAM row size must be a power of two of at least 64 bytes");
-  if (!(dram.channelGBps > 0) || dram.tCasNs < 0 || dram.tRcdNs < 0 || dram.tRpNs < 0 ||
-      dram.controllerNs < 0)
-    throw TimingConfigError("DRAM timings must be non-negative and the bandwidth positive");
+    throw TimingConfigError(
+        "DRAM row size must be a power of two of at least 64 bytes");
+  if (!(dram.channelGBps > 0) || dram.tCasNs < 0 || dram.tRcdNs < 0 ||
+      dram.tRpNs < 0 || dram.controllerNs < 0)
+    throw TimingConfigError(
+        "DRAM timings must be non-negative and the bandwidth positive");
   if (icache.count == 0 || icache.banks == 0 || icache.fetchesPerBank == 0 ||
-      icache.count > 1024 || icache.banks > 1024 || icache.count * icache.banks > 65536 ||
-      icache.fetchesPerBank > 255)
-    throw TimingConfigError("ICACHE needs 1 to 1024 caches, 1 to 1024 banks (65536 in all) and "
-                            "1 to 255 fetches per bank");
+      icache.count > 1024 || icache.banks > 1024 ||
+      icache.count * icache.banks > 65536 || icache.fetchesPerBank > 255)
+    throw TimingConfigError(
+        "ICACHE needs 1 to 1024 caches, 1 to 1024 banks (65536 in all) and "
+        "1 to 255 fetches per bank");
   if (atomicLatency == 0 || barrierLatency == 0)
-    throw TimingConfigError("ATOMIC and BARRIER latencies must be at least 1 cycle");
+    throw TimingConfigError(
+        "ATOMIC and BARRIER latencies must be at least 1 cycle");
   if (!(clockGHz > 0.001 && clockGHz < 1000))
     throw TimingConfigError("CLOCK must be between 0.001 and 1000 GHz");
 }
 
 uint32_t TimingConfig::minimumSharedLatency() const {
-  // A global load that misses L1 comes back no sooner than L1 + L2 latency (or L1 + memory);
-  // atomics and barriers take their latencies. The lookahead is the smallest of these.
+  // A global load that misses L1 comes back no sooner than L1 + L2 latency (or
+  // L1 + memory); atomics and barriers take their latencies. The lookahead is
+  // the smallest of these.
   uint32_t memoryMin = dram.flat ? dram.flatLatency : 1;
-  uint32_t load = (l1.enabled ? l1.latency : 0) + (l2.enabled ? l2.latency : memoryMin);
+  uint32_t load =
+      (l1.enabled ? l1.latency : 0) + (l2.enabled ? l2.latency : memoryMin);
   return std::max(1u, std::min({load, atomicLatency, barrierLatency}));
 }
 
@@ -116,15 +129,16 @@ struct Line {
     if (ec != std::errc() || p != w.data() + w.size())
       fail("`" + w + "` is not a non-negative integer");
     if (v < min || v > max)
-      fail("`" + w + "` is out of range [" + std::to_string(min) + ", " + std::to_string(max) +
-           "]");
+      fail("`" + w + "` is out of range [" + std::to_string(min) + ", " +
+           std::to_string(max) + "]");
     return v;
   }
   double real(size_t k) const {
     const std::string &w = words[k];
     double v = 0;
     auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-    if (ec != std::errc() || p != w.data() + w.size() || !std::isfinite(v) || v < 0)
+    if (ec != std::errc() || p != w.data() + w.size() || !std::isfinite(v) ||
+        v < 0)
       fail("`" + w + "` is not a non-negative number");
     return v;
   }
@@ -149,7 +163,8 @@ void parseCache(const Line &l, CacheConfig &c, const char *usage) {
 
 } // namespace
 
-void parseTimingConfig(std::string_view text, const std::string &name, TimingConfig &config) {
+void parseTimingConfig(std::string_view text, const std::string &name,
+                       TimingConfig &config) {
   std::istringstream in{std::string(text)};
   std::string raw;
   unsigned number = 0;
@@ -184,29 +199,36 @@ void parseTimingConfig(std::string_view text, const std::string &name, TimingCon
     if (isUnit)
       continue;
     if (key == "L1") {
-      parseCache(l, config.l1, "L1 latency capacity-words banks log2-line-words [area] [power]");
+      parseCache(
+          l, config.l1,
+          "L1 latency capacity-words banks log2-line-words [area] [power]");
     } else if (key == "L2") {
-      parseCache(l, config.l2, "L2 latency capacity-words banks log2-line-words [area] [power]");
+      parseCache(
+          l, config.l2,
+          "L2 latency capacity-words banks log2-line-words [area] [power]");
     } else if (key == "MEMORY") {
       l.arity(2, 3, "MEMORY latency [capacity-words]");
       config.dram.flatLatency = static_cast<uint32_t>(l.integer(1, 1, 100000));
       if (l.size() > 2)
         config.dram.capacityWords = l.integer(2, 1, 1ull << 32);
     } else if (key == "STREAM") {
-      // simtrax's stream memory does not exist on TRaX chips; accepted and ignored.
+      // simtrax's stream memory does not exist on TRaX chips; accepted and
+      // ignored.
     } else if (key == "ICACHE") {
       l.arity(4, 4, "ICACHE caches-per-TM banks fetches-per-bank-per-cycle");
       config.icache.count = static_cast<uint32_t>(l.integer(1, 1, 1024));
       config.icache.banks = static_cast<uint32_t>(l.integer(2, 1, 1024));
-      config.icache.fetchesPerBank = static_cast<uint32_t>(l.integer(3, 1, 255));
+      config.icache.fetchesPerBank =
+          static_cast<uint32_t>(l.integer(3, 1, 255));
     } else if (key == "DRAM") {
       if (l.size() == 2 && l.words[1] == "flat") {
         config.dram.flat = true;
         continue;
       }
-      l.arity(9, 9,
-              "DRAM channels banks-per-channel row-bytes tCAS-ns tRCD-ns tRP-ns "
-              "GB/s-per-channel controller-ns` or `DRAM flat");
+      l.arity(
+          9, 9,
+          "DRAM channels banks-per-channel row-bytes tCAS-ns tRCD-ns tRP-ns "
+          "GB/s-per-channel controller-ns` or `DRAM flat");
       DramConfig &d = config.dram;
       d.flat = false;
       d.channels = static_cast<uint32_t>(l.integer(1, 1, 1024));
@@ -225,7 +247,8 @@ void parseTimingConfig(std::string_view text, const std::string &name, TimingCon
       config.clockGHz = l.real(1);
     } else {
       l.fail("unknown keyword `" + key +
-             "` (expected a unit name, L1, L2, MEMORY, ICACHE, DRAM, BARRIER or CLOCK)");
+             "` (expected a unit name, L1, L2, MEMORY, ICACHE, DRAM, BARRIER "
+             "or CLOCK)");
     }
   }
   try {

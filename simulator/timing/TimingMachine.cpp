@@ -24,7 +24,8 @@ constexpr unsigned RegisterSlots = sim::NumRegisterSlots;
 constexpr uint8_t NoUnit = 0xff;
 constexpr uint16_t NoFetchSlot = 0xffff;
 
-// What an issue used up for the rest of its cycle: a unit, a fetch slot (or none).
+// What an issue used up for the rest of its cycle: a unit, a fetch slot (or
+// none).
 struct Filled {
   uint8_t unit = NoUnit;
   uint16_t fetch = NoFetchSlot;
@@ -34,7 +35,7 @@ struct Filled {
 enum class Kind : uint8_t { Plain, Control, LoadGlobal, StoreGlobal, Clock };
 
 struct TimingInsn {
-  uint8_t unit = 0;   // isa::Unit
+  uint8_t unit = 0; // isa::Unit
   Kind kind = Kind::Plain;
   bool pooled = true; // competes for the TM's units of its kind
   uint8_t src[3] = {0, 0, 0};
@@ -44,23 +45,33 @@ struct TimingInsn {
 };
 
 // Why a TP did not issue, charged for the cycles until its next attempt.
-enum class Stall : uint8_t { None, Dependence, Memory, BankConflict, Unit, Fetch, Sync };
+enum class Stall : uint8_t {
+  None,
+  Dependence,
+  Memory,
+  BankConflict,
+  Unit,
+  Fetch,
+  Sync
+};
 
 struct Tp {
   ThreadState *t = nullptr;
-  uint32_t pc = 0; // t->pc, mirrored so that a failed issue attempt does not touch *t
-  uint32_t fetchBase = 0; // this TP's instruction cache's first bank in Tm::fetchUsed
+  uint32_t pc =
+      0; // t->pc, mirrored so that a failed issue attempt does not touch *t
+  uint32_t fetchBase =
+      0; // this TP's instruction cache's first bank in Tm::fetchUsed
   uint64_t stallSince = 0;
   Stall stall = Stall::None;
   uint16_t stallDetail = 0; // producing op or unit
   bool done = false;        // halted or faulted
   uint64_t doneCycle = 0;
-  uint64_t syncArrival = 0; // the cycle of the pending sync operation
   uint64_t ready[RegisterSlots] = {};
   uint16_t producer[RegisterSlots] = {};
 };
 
-// What a TP stalled on instruction fetch or a functional unit waits for (Tm::waiting).
+// What a TP stalled on instruction fetch or a functional unit waits for
+// (Tm::waiting).
 struct WaitFor {
   enum Kind : uint8_t { None, Fetch, Unit };
   uint16_t fetch = 0; // index into Tm::fetchUsed
@@ -90,15 +101,18 @@ struct SyncRequest {
 struct Tm {
   uint32_t index = 0;
   std::vector<Tp> tps;
-  // First cycle worth an issue attempt per TP (Never: blocked or done), apart from the rest of
-  // the TP's state so the per-cycle scan stays in a few cache lines.
+  // First cycle worth an issue attempt per TP (Never: blocked or done), apart
+  // from the rest of the TP's state so the per-cycle scan stays in a few cache
+  // lines.
   std::vector<uint64_t> wake;
   std::vector<WaitFor> waiting;
-  std::array<uint64_t, NumUnits> unitWaiters{}; // TPs (below 64) waiting for each unit
-  std::vector<uint64_t> fetchWaiters;           // and for each fetch slot
-  // With at most 64 TPs, a timing wheel indexes `wake`: slot[c & 63] holds the TPs waking in
-  // cycle c for c in [base, base + 64), `occupied` its non-empty slots, `far` the TPs waking
-  // later (farMin the earliest of them). TPs being visited or blocked (Never) are in none.
+  std::array<uint64_t, NumUnits>
+      unitWaiters{};                  // TPs (below 64) waiting for each unit
+  std::vector<uint64_t> fetchWaiters; // and for each fetch slot
+  // With at most 64 TPs, a timing wheel indexes `wake`: slot[c & 63] holds the
+  // TPs waking in cycle c for c in [base, base + 64), `occupied` its non-empty
+  // slots, `far` the TPs waking later (farMin the earliest of them). TPs being
+  // visited or blocked (Never) are in none.
   bool wheel = false;
   uint64_t base = 0;
   std::array<uint64_t, 64> slot{};
@@ -106,10 +120,10 @@ struct Tm {
   uint64_t nextWake = 0;
   TmStats stats;
   CacheTags l1;
-  std::vector<uint32_t> l1BankLine;  // line + 1 read by each bank this cycle
-  std::vector<uint8_t> fetchUsed;    // per icache bank, this cycle
+  std::vector<uint32_t> l1BankLine; // line + 1 read by each bank this cycle
+  std::vector<uint8_t> fetchUsed;   // per icache bank, this cycle
   std::array<uint32_t, NumUnits> unitUsed{};
-  std::vector<MemRequest> requests;  // this epoch's, in issue order
+  std::vector<MemRequest> requests; // this epoch's, in issue order
   std::vector<uint64_t> requestReady;
   std::vector<Waiter> waiters;
   std::vector<SyncRequest> syncs;
@@ -120,7 +134,8 @@ struct Tm {
   explicit Tm(const CacheConfig &c) : l1(c) {}
 };
 
-// Files TP p under tm.wake[p] (at or after tm.base) in the wheel; Never files it nowhere.
+// Files TP p under tm.wake[p] (at or after tm.base) in the wheel; Never files
+// it nowhere.
 inline void fileWake(Tm &tm, uint32_t p) {
   const uint64_t w = tm.wake[p];
   if (!tm.wheel || w == Never)
@@ -135,7 +150,8 @@ inline void fileWake(Tm &tm, uint32_t p) {
   }
 }
 
-// Moves the wheel to cycle `now` (no TP wakes before it): far TPs that now fit move in.
+// Moves the wheel to cycle `now` (no TP wakes before it): far TPs that now fit
+// move in.
 inline void advanceWheel(Tm &tm, uint64_t now) {
   tm.base = now;
   if (tm.far && tm.farMin < now + 64) {
@@ -161,9 +177,11 @@ inline uint64_t nextFiled(const Tm &tm, uint64_t now) {
   uint64_t next = tm.far ? tm.farMin : Never;
   if (tm.occupied) {
     const unsigned shift = static_cast<unsigned>((now + 1) & 63);
-    const uint64_t rotated = shift ? (tm.occupied >> shift) | (tm.occupied << (64 - shift))
-                                   : tm.occupied;
-    next = std::min(next, now + 1 + static_cast<uint64_t>(__builtin_ctzll(rotated)));
+    const uint64_t rotated =
+        shift ? (tm.occupied >> shift) | (tm.occupied << (64 - shift))
+              : tm.occupied;
+    next = std::min(next,
+                    now + 1 + static_cast<uint64_t>(__builtin_ctzll(rotated)));
   }
   return next;
 }
@@ -171,8 +189,8 @@ inline uint64_t nextFiled(const Tm &tm, uint64_t now) {
 } // namespace
 
 struct TimingMachine::Impl {
-  Impl(const sim::Program &program, const sim::ChipConfig &chip, const TimingConfig &config,
-       const MemoryImage &image);
+  Impl(const sim::Program &program, const sim::ChipConfig &chip,
+       const TimingConfig &config, const MemoryImage &image);
 
   TimingResult run(const sim::OutputSink &sink, const TimingOptions &options);
 
@@ -184,13 +202,14 @@ struct TimingMachine::Impl {
   void resolveMemory(uint64_t epochEnd);
   void resolveSync(std::optional<sim::FaultReport> &fault);
   void finishThread(Tm &tm, uint32_t p, uint64_t cycle);
-  sim::FaultReport report(const ThreadState &t, sim::FaultKind kind, uint32_t address,
-                          const std::string &detail) const;
+  sim::FaultReport report(const ThreadState &t, sim::FaultKind kind,
+                          uint32_t address, const std::string &detail) const;
 
   sim::Program program_;
   sim::ChipConfig chip_;
   TimingConfig config_;
-  sim::Machine functional_; // owns the memories, the loaded threads and the decoded program
+  sim::Machine functional_; // owns the memories, the loaded threads and the
+                            // decoded program
   sim::ExecContext ctx_;
   std::vector<ThreadState> threads_;
   std::vector<TimingInsn> insns_;
@@ -204,7 +223,8 @@ struct TimingMachine::Impl {
   uint64_t atomics_ = 0, atomicQueue_ = 0, barriers_ = 0;
   struct Semaphore {
     bool held = false;
-    std::vector<std::pair<uint32_t, uint32_t>> waiters; // (tm, tp), first come first served
+    std::vector<std::pair<uint32_t, uint32_t>>
+        waiters; // (tm, tp), first come first served
   };
   std::vector<Semaphore> semaphores_;
   std::vector<std::pair<uint32_t, uint32_t>> atBarrier_;
@@ -212,14 +232,17 @@ struct TimingMachine::Impl {
   uint32_t doneThreads_ = 0;
   uint32_t log2LineWords_ = 4;
   uint32_t fetchesPerBank_ = 1;
-  std::array<uint32_t, NumUnits> unitCount_{}; // pooled units per TM; unlimited for the others
+  std::array<uint32_t, NumUnits>
+      unitCount_{}; // pooled units per TM; unlimited for the others
   std::vector<MemRequest> memoryBatch_; // the serial phase's buffers, reused
   std::vector<SyncRequest> syncBatch_;
 };
 
-TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &chip,
+TimingMachine::Impl::Impl(const sim::Program &program,
+                          const sim::ChipConfig &chip,
                           const TimingConfig &config, const MemoryImage &image)
-    : program_(program), chip_(chip), config_(config), functional_(program, chip, image) {
+    : program_(program), chip_(chip), config_(config),
+      functional_(program, chip, image) {
   config_.validate();
   ctx_ = functional_.context();
   const uint32_t n = functional_.numThreads();
@@ -247,7 +270,8 @@ TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &ch
     if (info.fields & isa::FieldRs3)
       ti.src[s++] = d.rs3;
     const isa::Unit u = info.unit;
-    ti.pooled = u != isa::Unit::LOCAL && u != isa::Unit::GLOBAL && u != isa::Unit::ATOMIC;
+    ti.pooled = u != isa::Unit::LOCAL && u != isa::Unit::GLOBAL &&
+                u != isa::Unit::ATOMIC;
     if (info.flags & (isa::F_BRANCH | isa::F_JUMP))
       ti.kind = Kind::Control;
     else if (static_cast<isa::Op>(d.op) == isa::Op::LDG)
@@ -256,14 +280,16 @@ TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &ch
       ti.kind = Kind::StoreGlobal;
     else if (static_cast<isa::Op>(d.op) == isa::Op::CLOCK)
       ti.kind = Kind::Clock;
-    if (static_cast<isa::Op>(d.op) == isa::Op::JAL || static_cast<isa::Op>(d.op) == isa::Op::JALR)
+    if (static_cast<isa::Op>(d.op) == isa::Op::JAL ||
+        static_cast<isa::Op>(d.op) == isa::Op::JALR)
       ti.kind = Kind::Control;
   }
 
   fetchesPerBank_ = config_.icache.fetchesPerBank;
   for (unsigned u = 0; u < NumUnits; ++u)
     unitCount_[u] = config_.units[u].count;
-  log2LineWords_ = config_.l1.enabled ? config_.l1.log2LineWords : config_.l2.log2LineWords;
+  log2LineWords_ =
+      config_.l1.enabled ? config_.l1.log2LineWords : config_.l2.log2LineWords;
   CacheConfig l1 = config_.l1;
   tms_.reserve(chip.tms);
   for (uint32_t m = 0; m < chip.tms; ++m) {
@@ -292,7 +318,8 @@ TimingMachine::Impl::Impl(const sim::Program &program, const sim::ChipConfig &ch
     l2Banks_.emplace_back(config_.l2.banks);
   }
   l2Stats_.resize(chip.numL2s);
-  dram_ = std::make_unique<DramModel>(config_.dram, 4u << log2LineWords_, config_.clockGHz);
+  dram_ = std::make_unique<DramModel>(config_.dram, 4u << log2LineWords_,
+                                      config_.clockGHz);
   semaphores_.resize(chip.numGlobals);
 }
 
@@ -332,8 +359,9 @@ void TimingMachine::Impl::finishThread(Tm &tm, uint32_t p, uint64_t cycle) {
   tm.lastDone = std::max(tm.lastDone, cycle + 1);
 }
 
-// One issue attempt of TP p in cycle `now`: the in-order, single-issue pipeline's checks in
-// order (operands, instruction fetch, functional unit, L1 bank), then execution.
+// One issue attempt of TP p in cycle `now`: the in-order, single-issue
+// pipeline's checks in order (operands, functional unit, instruction fetch, L1
+// bank), then execution.
 inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   Tp &tp = tm.tps[p];
   uint64_t &wake = tm.wake[p];
@@ -344,11 +372,14 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   const InstructionCacheConfig &ic = config_.icache;
   uint8_t &fetch = tm.fetchUsed[tp.fetchBase + ti.fetchBank];
 
-  // Fast path for a TP that already waits for a unit or a fetch slot: its operands stay ready,
-  // so only those two checks can change; the stall keeps running (charged when it ends).
+  // Fast path for a TP that already waits for a unit or a fetch slot: its
+  // operands stay ready, so only those two checks can change; the stall keeps
+  // running (charged when it ends).
   Filled filled;
-  const bool unitFull = ti.pooled && tm.unitUsed[ti.unit] >= unitCount_[ti.unit];
-  // A TP stalled on a unit or a fetch slot stays charged to it while it is taken.
+  const bool unitFull =
+      ti.pooled && tm.unitUsed[ti.unit] >= unitCount_[ti.unit];
+  // A TP stalled on a unit or a fetch slot stays charged to it while it is
+  // taken.
   if ((tp.stall == Stall::Unit && unitFull) ||
       (tp.stall == Stall::Fetch && fetch >= ic.fetchesPerBank)) {
     wake = now + 1;
@@ -356,7 +387,8 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   }
   charge(tp, now, s);
 
-  // Scoreboard: every source, and the destination (no two writes of a register in flight).
+  // Scoreboard: every source, and the destination (no two writes of a register
+  // in flight).
   uint64_t ready = tp.ready[ti.src[0]];
   uint8_t waitReg = ti.src[0];
   for (unsigned k = 1; k < 3; ++k)
@@ -366,7 +398,9 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     ready = tp.ready[ti.rd], waitReg = ti.rd;
   if (ready > now) {
     const uint16_t producer = tp.producer[waitReg];
-    tp.stall = producer == static_cast<uint16_t>(isa::Op::LDG) ? Stall::Memory : Stall::Dependence;
+    tp.stall = producer == static_cast<uint16_t>(isa::Op::LDG)
+                   ? Stall::Memory
+                   : Stall::Dependence;
     tp.stallDetail = producer;
     tp.stallSince = now;
     wake = ready;
@@ -388,8 +422,9 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   const DecodedInsn &d = ctx_.code[pc];
   uint32_t line = 0;
   if (ti.kind == Kind::LoadGlobal && config_.l1.enabled) {
-    line = static_cast<uint32_t>(uint64_t(t.regs[d.rs1] + static_cast<uint32_t>(d.imm)) >>
-                                 log2LineWords_);
+    line = static_cast<uint32_t>(
+        uint64_t(t.regs[d.rs1] + static_cast<uint32_t>(d.imm)) >>
+        log2LineWords_);
     uint32_t &bank = tm.l1BankLine[tm.l1.bank(line)];
     if (bank != 0 && bank != line + 1) {
       ++s.l1.bankConflicts;
@@ -419,7 +454,6 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   case StepResult::Next:
     break;
   case StepResult::Sync:
-    tp.syncArrival = now;
     tp.stall = Stall::Sync;
     tp.stallSince = now + 1;
     wake = Never;
@@ -439,7 +473,8 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     t.status = ThreadStatus::Faulted;
     t.faultKind = sim::FaultKind::InstructionLimit;
     t.faultAddress = 0;
-    t.faultDetail = "the thread executed " + std::to_string(t.executed) + " instructions";
+    t.faultDetail =
+        "the thread executed " + std::to_string(t.executed) + " instructions";
     tm.faulted = true;
     finishThread(tm, p, now);
     return filled;
@@ -461,10 +496,12 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     break;
   case Kind::StoreGlobal: {
     const uint32_t storeLine = static_cast<uint32_t>(
-        uint64_t(t.regs[d.rs1] + static_cast<uint32_t>(d.imm)) >> log2LineWords_);
+        uint64_t(t.regs[d.rs1] + static_cast<uint32_t>(d.imm)) >>
+        log2LineWords_);
     ++s.l1.stores;
-    tm.requests.push_back({now + (config_.l1.enabled ? config_.l1.latency : 0u), tm.index, p,
-                           static_cast<uint32_t>(tm.requests.size()), storeLine, true});
+    tm.requests.push_back(
+        {now + (config_.l1.enabled ? config_.l1.latency : 0u), tm.index, p,
+         static_cast<uint32_t>(tm.requests.size()), storeLine, true});
     break;
   }
   case Kind::LoadGlobal: {
@@ -472,10 +509,13 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
       break; // a load into r0 still occupies the bank but nobody waits for it
     tp.producer[ti.rd] = static_cast<uint16_t>(isa::Op::LDG);
     if (!config_.l1.enabled) {
-      line = static_cast<uint32_t>(uint64_t(t.regs[d.rs1] + static_cast<uint32_t>(d.imm)) >>
-                                   log2LineWords_);
-      tm.waiters.push_back({static_cast<uint32_t>(tm.requests.size()), p, ti.rd});
-      tm.requests.push_back({now, tm.index, p, static_cast<uint32_t>(tm.requests.size()), line,
+      line = static_cast<uint32_t>(
+          uint64_t(t.regs[d.rs1] + static_cast<uint32_t>(d.imm)) >>
+          log2LineWords_);
+      tm.waiters.push_back(
+          {static_cast<uint32_t>(tm.requests.size()), p, ti.rd});
+      tm.requests.push_back({now, tm.index, p,
+                             static_cast<uint32_t>(tm.requests.size()), line,
                              false});
       tp.ready[ti.rd] = Never;
       return filled;
@@ -513,9 +553,10 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   return filled;
 }
 
-// One TP's turn in cycle `now`: a TP that waits for a unit or fetch slot that is still taken
-// keeps waiting, decided from its compact wait record without touching its state; else a full
-// issue attempt. Keeps the wait record and the TM's per-unit waiter masks up to date.
+// One TP's turn in cycle `now`: a TP that waits for a unit or fetch slot that
+// is still taken keeps waiting, decided from its compact wait record without
+// touching its state; else a full issue attempt. Keeps the wait record and the
+// TM's per-unit waiter masks up to date.
 inline Filled TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
   WaitFor &w = tm.waiting[p];
   if ((w.kind == WaitFor::Unit && tm.unitUsed[w.unit] >= unitCount_[w.unit]) ||
@@ -560,18 +601,21 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
     // Rotating priority: TP (now mod n) goes first, then the following ones.
     const uint32_t first = static_cast<uint32_t>(now % n);
     if (n <= 64) {
-      // The awake TPs as a mask, visited in priority order. Once a unit is full for the
-      // cycle, the TPs that wait for it are dropped from the rest of the cycle at once (they
-      // stay awake for the next one): a unit-bound TM costs per issue, not per waiting TP.
+      // The awake TPs as a mask, visited in priority order. Once a unit is full
+      // for the cycle, the TPs that wait for it are dropped from the rest of
+      // the cycle at once (they stay awake for the next one): a unit-bound TM
+      // costs per issue, not per waiting TP.
       advanceWheel(tm, now);
       const uint64_t awake = tm.slot[now & 63];
       tm.slot[now & 63] = 0;
       tm.occupied &= ~(1ull << (now & 63));
       uint64_t skipped = 0;
-      uint64_t pending[2] = {awake & (~0ull << first), awake & ((1ull << first) - 1)};
+      uint64_t pending[2] = {awake & (~0ull << first),
+                             awake & ((1ull << first) - 1)};
       for (unsigned half = 0; half < 2; ++half) {
         while (pending[half]) {
-          const uint32_t p = static_cast<uint32_t>(__builtin_ctzll(pending[half]));
+          const uint32_t p =
+              static_cast<uint32_t>(__builtin_ctzll(pending[half]));
           pending[half] &= pending[half] - 1;
           const Filled filled = visit(tm, p, now);
           uint64_t drop = 0;
@@ -605,11 +649,13 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
   }
   tm.nextWake = now;
   if (tm.wheel)
-    advanceWheel(tm, end); // the serial phase files wake-ups at or after the epoch's end
+    advanceWheel(
+        tm, end); // the serial phase files wake-ups at or after the epoch's end
 }
 
-// The serial phase, part 1: this epoch's L1 misses and stores reach the L2s and DRAM in
-// (cycle, TM, TP, issue) order; every waiting register learns when its data arrive.
+// The serial phase, part 1: this epoch's L1 misses and stores reach the L2s and
+// DRAM in (cycle, TM, TP, issue) order; every waiting register learns when its
+// data arrive.
 void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
   std::vector<MemRequest> &all = memoryBatch_;
   all.clear();
@@ -617,13 +663,14 @@ void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
     all.insert(all.end(), tm.requests.begin(), tm.requests.end());
   if (all.empty())
     return;
-  std::sort(all.begin(), all.end(), [](const MemRequest &a, const MemRequest &b) {
-    if (a.arrival != b.arrival)
-      return a.arrival < b.arrival;
-    if (a.tm != b.tm)
-      return a.tm < b.tm;
-    return a.seq < b.seq;
-  });
+  std::sort(all.begin(), all.end(),
+            [](const MemRequest &a, const MemRequest &b) {
+              if (a.arrival != b.arrival)
+                return a.arrival < b.arrival;
+              if (a.tm != b.tm)
+                return a.tm < b.tm;
+              return a.seq < b.seq;
+            });
   for (Tm &tm : tms_)
     tm.requestReady.assign(tm.requests.size(), Never);
   const CacheConfig &c2 = config_.l2;
@@ -643,7 +690,8 @@ void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
     if (c2.enabled) {
       ++s2.accesses;
       CacheTags &tags = l2_[l2];
-      const uint64_t serve = l2Banks_[l2].serve(tags.bank(q.line), q.line, q.arrival, s2);
+      const uint64_t serve =
+          l2Banks_[l2].serve(tags.bank(q.line), q.line, q.arrival, s2);
       CacheTags::Line &slot = tags.slot(q.line);
       const uint64_t hitReady = serve + c2.latency;
       if (CacheTags::holds(slot, q.line)) {
@@ -667,8 +715,8 @@ void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
       if (q.store)
         continue;
       CacheTags::Line &slot = tm.l1.slot(q.line);
-      if (config_.l1.enabled && CacheTags::holds(slot, q.line) && slot.ready == NotYetKnown &&
-          slot.request == q.seq)
+      if (config_.l1.enabled && CacheTags::holds(slot, q.line) &&
+          slot.ready == NotYetKnown && slot.request == q.seq)
         slot.ready = tm.requestReady[q.seq];
     }
     for (const Waiter &w : tm.waiters) {
@@ -686,8 +734,9 @@ void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
   }
 }
 
-// The serial phase, part 2: atomics, semaphores and barriers in (cycle, TM, TP) order, through
-// step()'s resolve mode (the same global-register semantics as the functional simulator).
+// The serial phase, part 2: atomics, semaphores and barriers in (cycle, TM, TP)
+// order, through step()'s resolve mode (the same global-register semantics as
+// the functional simulator).
 void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
   std::vector<SyncRequest> &all = syncBatch_;
   all.clear();
@@ -695,9 +744,12 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
     all.insert(all.end(), tm.syncs.begin(), tm.syncs.end());
     tm.syncs.clear();
   }
-  std::sort(all.begin(), all.end(), [](const SyncRequest &a, const SyncRequest &b) {
-    return a.cycle != b.cycle ? a.cycle < b.cycle : a.tm != b.tm ? a.tm < b.tm : a.tp < b.tp;
-  });
+  std::sort(all.begin(), all.end(),
+            [](const SyncRequest &a, const SyncRequest &b) {
+              return a.cycle != b.cycle ? a.cycle < b.cycle
+                     : a.tm != b.tm     ? a.tm < b.tm
+                                        : a.tp < b.tp;
+            });
   auto resume = [&](uint32_t m, uint32_t p, uint64_t at) {
     Tm &tm = tms_[m];
     tm.tps[p].pc = tm.tps[p].t->pc; // sync resolution moved it
@@ -757,7 +809,8 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
           fault = report(t, sim::FaultKind::SemaphoreNotHeld, k, "");
         break;
       }
-      if (!sem.waiters.empty()) { // handed over directly, first come first served
+      if (!sem.waiters
+               .empty()) { // handed over directly, first come first served
         auto [wm, wp] = sem.waiters.front();
         sem.waiters.erase(sem.waiters.begin());
         ThreadState &w = *tms_[wm].tps[wp].t;
@@ -781,7 +834,8 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
     }
   }
   // A barrier opens when every thread that has not halted waits at it.
-  if (!atBarrier_.empty() && atBarrier_.size() + doneThreads_ == threads_.size()) {
+  if (!atBarrier_.empty() &&
+      atBarrier_.size() + doneThreads_ == threads_.size()) {
     const uint64_t release = barrierLastArrival_ + config_.barrierLatency;
     ++barriers_;
     for (auto [m, p] : atBarrier_) {
@@ -795,8 +849,10 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
   }
 }
 
-sim::FaultReport TimingMachine::Impl::report(const ThreadState &t, sim::FaultKind kind,
-                                             uint32_t address, const std::string &detail) const {
+sim::FaultReport TimingMachine::Impl::report(const ThreadState &t,
+                                             sim::FaultKind kind,
+                                             uint32_t address,
+                                             const std::string &detail) const {
   sim::FaultReport r;
   r.kind = kind;
   r.thread = t.id;
@@ -804,19 +860,21 @@ sim::FaultReport TimingMachine::Impl::report(const ThreadState &t, sim::FaultKin
   r.tp = t.id % chip_.tps;
   r.pc = program_.textBase + 4 * t.pc;
   r.address = address;
-  r.instruction = t.pc < program_.text.size() ? isa::disassemble(program_.text[t.pc])
-                                              : std::string("(past the end of .text)");
+  r.instruction = t.pc < program_.text.size()
+                      ? isa::disassemble(program_.text[t.pc])
+                      : std::string("(past the end of .text)");
   char where[160];
-  std::snprintf(where, sizeof where, "thread %u (TM %u, TP %u) at pc 0x%08x `", t.id, r.core,
-                r.tp, r.pc);
+  std::snprintf(where, sizeof where, "thread %u (TM %u, TP %u) at pc 0x%08x `",
+                t.id, r.core, r.tp, r.pc);
   char addr[32];
   std::snprintf(addr, sizeof addr, "0x%08x", address);
   std::string what = sim::faultKindName(kind);
   switch (kind) {
   case sim::FaultKind::LocalOutOfRange:
   case sim::FaultKind::LocalMisaligned:
-    what += std::string(" at local address ") + addr + " (the local store has " +
-            std::to_string(chip_.localStoreSize) + " bytes; accesses are naturally aligned)";
+    what += std::string(" at local address ") + addr +
+            " (the local store has " + std::to_string(chip_.localStoreSize) +
+            " bytes; accesses are naturally aligned)";
     break;
   case sim::FaultKind::GlobalOutOfRange:
     what += std::string(" at word address ") + addr + " (global memory has " +
@@ -842,12 +900,14 @@ sim::FaultReport TimingMachine::Impl::report(const ThreadState &t, sim::FaultKin
   return r;
 }
 
-TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink, const TimingOptions &options) {
+TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink,
+                                      const TimingOptions &options) {
   const auto startTime = std::chrono::steady_clock::now();
   TimingResult result;
   const uint32_t lookahead = config_.minimumSharedLatency();
-  unsigned workers = chip_.hostThreads ? chip_.hostThreads
-                                       : std::max(1u, std::thread::hardware_concurrency());
+  unsigned workers = chip_.hostThreads
+                         ? chip_.hostThreads
+                         : std::max(1u, std::thread::hardware_concurrency());
   workers = std::min<unsigned>(workers, static_cast<unsigned>(tms_.size()));
   EpochPool pool(workers);
   std::vector<uint32_t> active;
@@ -883,7 +943,8 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink, const TimingO
         continue;
       for (Tp &tp : tm.tps)
         if (tp.done && tp.t->status == ThreadStatus::Faulted && !fault)
-          fault = report(*tp.t, tp.t->faultKind, tp.t->faultAddress, tp.t->faultDetail);
+          fault = report(*tp.t, tp.t->faultKind, tp.t->faultAddress,
+                         tp.t->faultDetail);
     }
     uint32_t done = 0;
     for (const Tm &tm : tms_)
@@ -932,18 +993,21 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink, const TimingO
       sem += t.status == ThreadStatus::SemaphoreWait;
     }
     for (const ThreadState &t : threads_)
-      if (t.status == ThreadStatus::BarrierWait || t.status == ThreadStatus::SemaphoreWait) {
-        result.fault = report(t, sim::FaultKind::Deadlock, 0,
-                              std::to_string(barrier) + " threads wait at a barrier, " +
-                                  std::to_string(sem) + " wait for a semaphore, " +
-                                  std::to_string(doneThreads_) +
-                                  " have finished (a barrier needs every thread)");
+      if (t.status == ThreadStatus::BarrierWait ||
+          t.status == ThreadStatus::SemaphoreWait) {
+        result.fault =
+            report(t, sim::FaultKind::Deadlock, 0,
+                   std::to_string(barrier) + " threads wait at a barrier, " +
+                       std::to_string(sem) + " wait for a semaphore, " +
+                       std::to_string(doneThreads_) +
+                       " have finished (a barrier needs every thread)");
         break;
       }
   }
   for (Tm &tm : tms_)
     for (Tp &tp : tm.tps) {
-      const uint64_t end = tp.done ? std::min(cycles, tp.doneCycle + 1) : cycles;
+      const uint64_t end =
+          tp.done ? std::min(cycles, tp.doneCycle + 1) : cycles;
       if (tp.stall != Stall::None && tp.stallSince <= end)
         charge(tp, end, tm.stats);
       tp.stall = Stall::None;
@@ -971,24 +1035,32 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink, const TimingO
   s.lookahead = lookahead;
   s.stopped = stopped;
   s.hostThreads = workers;
-  s.hostSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - startTime).count();
+  s.hostSeconds = std::chrono::duration<double>(
+                      std::chrono::steady_clock::now() - startTime)
+                      .count();
   return result;
 }
 
-TimingMachine::TimingMachine(const sim::Program &program, const sim::ChipConfig &chip,
-                             const TimingConfig &config, const MemoryImage &image)
+TimingMachine::TimingMachine(const sim::Program &program,
+                             const sim::ChipConfig &chip,
+                             const TimingConfig &config,
+                             const MemoryImage &image)
     : impl_(std::make_unique<Impl>(program, chip, config, image)) {}
 TimingMachine::~TimingMachine() = default;
 
-TimingResult TimingMachine::run(const sim::OutputSink &sink, const TimingOptions &options) {
+TimingResult TimingMachine::run(const sim::OutputSink &sink,
+                                const TimingOptions &options) {
   return impl_->run(sink, options);
 }
 uint32_t TimingMachine::readGlobal(uint32_t address) const {
   return impl_->functional_.readGlobal(address);
 }
-uint32_t TimingMachine::numThreads() const { return static_cast<uint32_t>(impl_->threads_.size()); }
-const sim::ThreadState &TimingMachine::thread(uint32_t id) const { return impl_->threads_.at(id); }
+uint32_t TimingMachine::numThreads() const {
+  return static_cast<uint32_t>(impl_->threads_.size());
+}
+const sim::ThreadState &TimingMachine::thread(uint32_t id) const {
+  return impl_->threads_.at(id);
+}
 uint32_t TimingMachine::globalRegister(uint32_t k) const {
   if (k >= impl_->ctx_.numGlobals)
     throw std::out_of_range("global register " + std::to_string(k));

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <string>
 #include <numeric>
+#include <string>
 
 namespace trax::timing {
 
@@ -48,9 +48,9 @@ uint64_t dramReads(const TimingStats &s) {
 }
 double ratio(double a, double b) { return b ? a / b : 0; }
 
-// Area (mm^2) and energy (J) per block from the configuration's optional simtrax columns:
-// a unit's area counts once per unit per TM; its energy is power x one cycle per issue (an
-// access, for the caches).
+// Area (mm^2) and energy (J) per block from the configuration's optional
+// simtrax columns: a unit's area counts once per unit per TM; its energy is
+// power x one cycle per issue (an access, for the caches).
 struct Block {
   std::string name;
   double areaMm2 = 0, energyJ = 0;
@@ -62,9 +62,10 @@ std::vector<Block> areaEnergy(const TimingStats &s, const TimingConfig &c) {
     const UnitConfig &uc = c.units[u];
     if (uc.areaUm2 == 0 && uc.powerMw == 0)
       continue;
-    blocks.push_back({isa::unitName(static_cast<isa::Unit>(u)),
-                      uc.areaUm2 * 1e-6 * uc.count * s.tms,
-                      uc.powerMw * 1e-3 * cycleSeconds * double(s.total.unitIssues[u])});
+    blocks.push_back(
+        {isa::unitName(static_cast<isa::Unit>(u)),
+         uc.areaUm2 * 1e-6 * uc.count * s.tms,
+         uc.powerMw * 1e-3 * cycleSeconds * double(s.total.unitIssues[u])});
   }
   uint64_t l2Accesses = 0;
   for (const CacheStats &l2 : s.l2)
@@ -82,7 +83,8 @@ std::vector<Block> areaEnergy(const TimingStats &s, const TimingConfig &c) {
 } // namespace
 
 double TimingStats::registerFromL1GBps() const {
-  return gbps(4.0 * double(total.byOp[static_cast<unsigned>(isa::Op::LDG)]), *this);
+  return gbps(4.0 * double(total.byOp[static_cast<unsigned>(isa::Op::LDG)]),
+              *this);
 }
 double TimingStats::l1FromL2GBps() const {
   uint64_t lines = 0;
@@ -90,7 +92,9 @@ double TimingStats::l1FromL2GBps() const {
     lines += c.accesses;
   return gbps(double(lines) * lineBytes, *this);
 }
-double TimingStats::l2FromDramGBps() const { return gbps(double(dramReads(*this)) * lineBytes, *this); }
+double TimingStats::l2FromDramGBps() const {
+  return gbps(double(dramReads(*this)) * lineBytes, *this);
+}
 
 std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
   std::string out;
@@ -101,23 +105,29 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
   };
   const double threadCycles = double(s.cycles) * s.tms * s.tps;
   line("timing: %llu cycles, %.6f ms at %.3g GHz, %.2f frames/s%s\n",
-       (unsigned long long)s.cycles, s.seconds() * 1e3, s.clockGHz, s.framesPerSecond(),
-       s.stopped ? " (stopped at --stop-cycle)" : "");
-  line("timing: %llu instructions, IPC %.3f per chip, %.3f per TM, issue rate %.1f%% of TP "
+       (unsigned long long)s.cycles, s.seconds() * 1e3, s.clockGHz,
+       s.framesPerSecond(), s.stopped ? " (stopped at --stop-cycle)" : "");
+  line("timing: %llu instructions, IPC %.3f per chip, %.3f per TM, issue rate "
+       "%.1f%% of TP "
        "cycles\n",
        (unsigned long long)s.total.issued, ratio(s.total.issued, s.cycles),
-       ratio(s.total.issued, double(s.cycles) * s.tms), 100 * ratio(s.total.issued, threadCycles));
+       ratio(s.total.issued, double(s.cycles) * s.tms),
+       100 * ratio(s.total.issued, threadCycles));
   uint64_t dep = 0;
   for (uint64_t v : s.total.dependenceStalls)
     dep += v;
   uint64_t unit = 0;
   for (uint64_t v : s.total.unitStalls)
     unit += v;
-  line("timing: thread-cycles: %.1f%% issued, %.1f%% data dependence, %.1f%% memory, %.1f%% "
-       "functional units, %.1f%% instruction fetch, %.1f%% L1 bank conflicts, %.1f%% sync, "
+  line("timing: thread-cycles: %.1f%% issued, %.1f%% data dependence, %.1f%% "
+       "memory, %.1f%% "
+       "functional units, %.1f%% instruction fetch, %.1f%% L1 bank conflicts, "
+       "%.1f%% sync, "
        "%.1f%% halted\n",
-       100 * ratio(s.total.issued, threadCycles), 100 * ratio(dep, threadCycles),
-       100 * ratio(s.total.memoryStalls, threadCycles), 100 * ratio(unit, threadCycles),
+       100 * ratio(s.total.issued, threadCycles),
+       100 * ratio(dep, threadCycles),
+       100 * ratio(s.total.memoryStalls, threadCycles),
+       100 * ratio(unit, threadCycles),
        100 * ratio(s.total.fetchStalls, threadCycles),
        100 * ratio(s.total.bankConflictStalls, threadCycles),
        100 * ratio(s.total.syncStalls, threadCycles),
@@ -140,18 +150,21 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
         unitKind == isa::Unit::ATOMIC || unitKind == isa::Unit::DEBUG)
       continue;
     line(" %s %.1f%%", isa::unitName(unitKind),
-         100 * ratio(s.total.unitIssues[u], double(s.cycles) * s.tms * config.units[u].count));
+         100 * ratio(s.total.unitIssues[u],
+                     double(s.cycles) * s.tms * config.units[u].count));
   }
   out += "\n";
   const CacheStats &l1 = s.total.l1;
-  line("timing: L1: %llu accesses, %.1f%% hits, %llu hit under miss, %llu misses, %llu bank "
+  line("timing: L1: %llu accesses, %.1f%% hits, %llu hit under miss, %llu "
+       "misses, %llu bank "
        "conflicts, %llu stores\n",
        (unsigned long long)l1.accesses, 100 * ratio(l1.hits, l1.accesses),
        (unsigned long long)l1.hitUnderMiss, (unsigned long long)l1.misses,
        (unsigned long long)l1.bankConflicts, (unsigned long long)l1.stores);
   for (size_t k = 0; k < s.l2.size(); ++k) {
     const CacheStats &c = s.l2[k];
-    line("timing: L2 %zu: %llu accesses, %.1f%% hits, %llu hit under miss, %llu misses, %llu "
+    line("timing: L2 %zu: %llu accesses, %.1f%% hits, %llu hit under miss, "
+         "%llu misses, %llu "
          "bank conflicts, %llu stores\n",
          k, (unsigned long long)c.accesses, 100 * ratio(c.hits, c.accesses),
          (unsigned long long)c.hitUnderMiss, (unsigned long long)c.misses,
@@ -165,11 +178,14 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
     rowAccesses += c.rowHits + c.rowEmpty + c.rowConflicts;
     latency += c.readLatencySum;
   }
-  line("timing: DRAM (%s): %llu reads, %llu writes, average read latency %.1f cycles, row-buffer "
+  line("timing: DRAM (%s): %llu reads, %llu writes, average read latency %.1f "
+       "cycles, row-buffer "
        "hit rate %.1f%%\n",
-       s.dramFlat ? "flat latency" : "channels/banks/rows", (unsigned long long)reads,
-       (unsigned long long)writes, ratio(latency, reads), 100 * ratio(hits, rowAccesses));
-  line("timing: bandwidth: register<-L1 %.2f GB/s, L1<-L2 %.2f GB/s, L2<-DRAM %.2f GB/s\n",
+       s.dramFlat ? "flat latency" : "channels/banks/rows",
+       (unsigned long long)reads, (unsigned long long)writes,
+       ratio(latency, reads), 100 * ratio(hits, rowAccesses));
+  line("timing: bandwidth: register<-L1 %.2f GB/s, L1<-L2 %.2f GB/s, L2<-DRAM "
+       "%.2f GB/s\n",
        s.registerFromL1GBps(), s.l1FromL2GBps(), s.l2FromDramGBps());
   line("timing: atomics %llu (%llu cycles queued), barriers %llu\n",
        (unsigned long long)s.atomics, (unsigned long long)s.atomicQueueCycles,
@@ -183,9 +199,11 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
       area += b.areaMm2;
       energy += b.energyJ;
     }
-    line("; total %.3f mm2, %.3g J, %.3g W\n", area, energy, s.cycles ? energy / s.seconds() : 0);
+    line("; total %.3f mm2, %.3g J, %.3g W\n", area, energy,
+         s.cycles ? energy / s.seconds() : 0);
   }
-  line("timing: host: %.3f s, %.2f M instructions/s, %u threads, %llu epochs of <= %u cycles\n",
+  line("timing: host: %.3f s, %.2f M instructions/s, %u threads, %llu epochs "
+       "of <= %u cycles\n",
        s.hostSeconds, ratio(s.total.issued, s.hostSeconds) / 1e6, s.hostThreads,
        (unsigned long long)s.epochs, s.lookahead);
   return out;
@@ -194,14 +212,17 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
 namespace {
 
 nlohmann::json cacheJson(const CacheStats &c) {
-  return {{"accesses", c.accesses},        {"hits", c.hits},
-          {"hit_under_miss", c.hitUnderMiss}, {"misses", c.misses},
-          {"bank_conflicts", c.bankConflicts}, {"stores", c.stores},
+  return {{"accesses", c.accesses},
+          {"hits", c.hits},
+          {"hit_under_miss", c.hitUnderMiss},
+          {"misses", c.misses},
+          {"bank_conflicts", c.bankConflicts},
+          {"stores", c.stores},
           {"hit_rate", ratio(c.hits, c.accesses)}};
 }
 
-nlohmann::json tmJson(const TmStats &t, const TimingStats &s, const TimingConfig &config,
-                       uint32_t tmCount) {
+nlohmann::json tmJson(const TmStats &t, const TimingStats &s,
+                      const TimingConfig &config, uint32_t tmCount) {
   nlohmann::json j;
   j["issued"] = t.issued;
   j["ipc"] = ratio(t.issued, s.cycles);
@@ -214,12 +235,14 @@ nlohmann::json tmJson(const TmStats &t, const TimingStats &s, const TimingConfig
     if (t.byOp[k])
       mix[m] = t.byOp[k];
   }
-  nlohmann::json units = nlohmann::json::object(), unitStalls = nlohmann::json::object();
+  nlohmann::json units = nlohmann::json::object(),
+                 unitStalls = nlohmann::json::object();
   for (unsigned u = 0; u < NumUnits; ++u) {
     const char *name = isa::unitName(static_cast<isa::Unit>(u));
     units[name] = {{"issues", t.unitIssues[u]},
                    {"utilisation",
-                    ratio(t.unitIssues[u], double(s.cycles) * config.units[u].count * tmCount)}};
+                    ratio(t.unitIssues[u],
+                          double(s.cycles) * config.units[u].count * tmCount)}};
     if (t.unitStalls[u])
       unitStalls[name] = t.unitStalls[u];
   }
@@ -238,7 +261,8 @@ nlohmann::json tmJson(const TmStats &t, const TimingStats &s, const TimingConfig
 
 } // namespace
 
-nlohmann::json timingStatsJson(const TimingStats &s, const TimingConfig &config) {
+nlohmann::json timingStatsJson(const TimingStats &s,
+                               const TimingConfig &config) {
   nlohmann::json j;
   j["mode"] = "timing";
   j["cycles"] = s.cycles;
@@ -252,9 +276,10 @@ nlohmann::json timingStatsJson(const TimingStats &s, const TimingConfig &config)
   j["chip"] = tmJson(s.total, s, config, s.tms);
   nlohmann::json perTm = nlohmann::json::array();
   for (const TmStats &t : s.perTm)
-    perTm.push_back({{"issued", t.issued},
-                     {"ipc", ratio(t.issued, s.cycles)},
-                     {"issue_rate", ratio(t.issued, double(s.cycles) * s.tps)}});
+    perTm.push_back(
+        {{"issued", t.issued},
+         {"ipc", ratio(t.issued, s.cycles)},
+         {"issue_rate", ratio(t.issued, double(s.cycles) * s.tps)}});
   j["per_tm"] = perTm;
   nlohmann::json l2 = nlohmann::json::array();
   for (const CacheStats &c : s.l2)
@@ -273,17 +298,19 @@ nlohmann::json timingStatsJson(const TimingStats &s, const TimingConfig &config)
   j["bandwidth_gbps"] = {{"register_from_l1", s.registerFromL1GBps()},
                          {"l1_from_l2", s.l1FromL2GBps()},
                          {"l2_from_dram", s.l2FromDramGBps()}};
-  j["atomics"] = {{"operations", s.atomics}, {"queued_cycles", s.atomicQueueCycles}};
+  j["atomics"] = {{"operations", s.atomics},
+                  {"queued_cycles", s.atomicQueueCycles}};
   j["barriers"] = s.barriers;
   nlohmann::json blocks = nlohmann::json::object();
   for (const Block &b : areaEnergy(s, config))
     blocks[b.name] = {{"area_mm2", b.areaMm2}, {"energy_j", b.energyJ}};
   j["area_energy"] = blocks;
-  j["host"] = {{"seconds", s.hostSeconds},
-               {"threads", s.hostThreads},
-               {"epochs", s.epochs},
-               {"lookahead_cycles", s.lookahead},
-               {"instructions_per_second", ratio(s.total.issued, s.hostSeconds)}};
+  j["host"] = {
+      {"seconds", s.hostSeconds},
+      {"threads", s.hostThreads},
+      {"epochs", s.epochs},
+      {"lookahead_cycles", s.lookahead},
+      {"instructions_per_second", ratio(s.total.issued, s.hostSeconds)}};
   return j;
 }
 

@@ -1,4 +1,5 @@
-// The configuration reader: simtrax's format, TRaX's extra keywords, and clear errors.
+// The configuration reader: simtrax's format, TRaX's extra keywords, and clear
+// errors.
 #include "trax/timing/TimingConfig.h"
 #include "trax/timing/TimingStats.h"
 
@@ -36,7 +37,8 @@ TEST(TimingConfig, DefaultsAreSimtraxs) {
 }
 
 TEST(TimingConfig, ReadsSimtraxFiles) {
-  // A file in simtrax's format, area and power columns included (from its 65 nm configs).
+  // A file in simtrax's format, area and power columns included (from its 65 nm
+  // configs).
   TimingConfig c;
   parseTimingConfig("FPADD 1 4 3311 0.719\n"
                     "FPINV 8 1\n"
@@ -55,7 +57,8 @@ TEST(TimingConfig, ReadsSimtraxFiles) {
   EXPECT_DOUBLE_EQ(c.l1.areaUm2, 1490540);
   EXPECT_EQ(c.l2.capacityWords, 262144u);
   EXPECT_EQ(c.l2.banks, 32u);
-  EXPECT_EQ(c.unit(Unit::FPMUL).latency, 2u); // untouched lines keep the defaults
+  EXPECT_EQ(c.unit(Unit::FPMUL).latency,
+            2u); // untouched lines keep the defaults
 }
 
 TEST(TimingConfig, ReadsTraxKeywords) {
@@ -98,15 +101,19 @@ void expectError(const std::string &text, const std::string &fragment) {
 }
 
 TEST(TimingConfig, ErrorsNameFileLineAndProblem) {
-  expectError("FPADD 2 2\nFPMULL 2 1\n", "bad.config:2: unknown keyword `FPMULL`");
-  expectError("FPADD two 2\n", "bad.config:1: `two` is not a non-negative integer");
+  expectError("FPADD 2 2\nFPMULL 2 1\n",
+              "bad.config:2: unknown keyword `FPMULL`");
+  expectError("FPADD two 2\n",
+              "bad.config:1: `two` is not a non-negative integer");
   expectError("FPADD 0 2\n", "bad.config:1: `0` is out of range");
   expectError("L1 1 8192 4\n", "bad.config:1: expected `L1 latency");
   expectError("L1 1 8192 4 3\n", "L1 and L2 line sizes must match");
-  expectError("L2 3 100000 8 4\n", "L2 capacity 100000 words must be a power of two");
+  expectError("L2 3 100000 8 4\n",
+              "L2 capacity 100000 words must be a power of two");
   expectError("ICACHE 1 0 2\n", "bad.config:1: `0` is out of range");
   expectError("CLOCK -1\n", "not a non-negative number");
-  expectError("DRAM 4 8 100 1 1 1 1 1\n", "DRAM row size must be a power of two");
+  expectError("DRAM 4 8 100 1 1 1 1 1\n",
+              "DRAM row size must be a power of two");
 }
 
 TEST(TimingConfig, ShippedDefaultFileIsTheBuiltInDefault) {
@@ -117,7 +124,8 @@ TEST(TimingConfig, ShippedDefaultFileIsTheBuiltInDefault) {
     EXPECT_EQ(file.units[u].latency, builtIn.units[u].latency) << u;
     EXPECT_EQ(file.units[u].count, builtIn.units[u].count) << u;
   }
-  for (auto [a, b] : {std::pair{&file.l1, &builtIn.l1}, std::pair{&file.l2, &builtIn.l2}}) {
+  for (auto [a, b] :
+       {std::pair{&file.l1, &builtIn.l1}, std::pair{&file.l2, &builtIn.l2}}) {
     EXPECT_EQ(a->latency, b->latency);
     EXPECT_EQ(a->capacityWords, b->capacityWords);
     EXPECT_EQ(a->banks, b->banks);
@@ -137,14 +145,17 @@ TEST(TimingConfig, ShippedDefaultFileIsTheBuiltInDefault) {
   EXPECT_EQ(file.atomicLatency, builtIn.atomicLatency);
   EXPECT_EQ(file.barrierLatency, builtIn.barrierLatency);
   EXPECT_DOUBLE_EQ(file.clockGHz, builtIn.clockGHz);
-  EXPECT_NO_THROW(loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) + "/configs/course.config"));
-  EXPECT_TRUE(loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) + "/configs/flat-memory.config")
+  EXPECT_NO_THROW(loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) +
+                                       "/configs/course.config"));
+  EXPECT_TRUE(loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) +
+                                   "/configs/flat-memory.config")
                   .dram.flat);
 }
 
 TEST(TimingConfig, AreaAndEnergyFromTheColumns) {
   TimingConfig c;
-  parseTimingConfig("FPADD 2 2 3000 0.5\nL1 1 8192 4 4 1500000 10\n", "a.config", c);
+  parseTimingConfig("FPADD 2 2 3000 0.5\nL1 1 8192 4 4 1500000 10\n",
+                    "a.config", c);
   TimingStats s;
   s.tms = 4;
   s.tps = 1;
@@ -153,7 +164,8 @@ TEST(TimingConfig, AreaAndEnergyFromTheColumns) {
   s.total.l1.accesses = 50;
   s.l2.resize(1);
   const nlohmann::json j = timingStatsJson(s, c)["area_energy"];
-  // FPADD: 3000 um2 x 2 units x 4 TMs = 0.024 mm2; 100 issues x 0.5 mW x 1 ns = 5e-11 J.
+  // FPADD: 3000 um2 x 2 units x 4 TMs = 0.024 mm2; 100 issues x 0.5 mW x 1 ns =
+  // 5e-11 J.
   EXPECT_DOUBLE_EQ(j["FPADD"]["area_mm2"].get<double>(), 0.024);
   EXPECT_DOUBLE_EQ(j["FPADD"]["energy_j"].get<double>(), 5e-11);
   // L1: 1.5 mm2 x 4 TMs; 50 accesses x 10 mW x 1 ns.
@@ -163,7 +175,8 @@ TEST(TimingConfig, AreaAndEnergyFromTheColumns) {
 }
 
 TEST(TimingConfig, MissingFile) {
-  EXPECT_THROW(loadTimingConfigFile("/nonexistent/trax.config"), TimingConfigError);
+  EXPECT_THROW(loadTimingConfigFile("/nonexistent/trax.config"),
+               TimingConfigError);
 }
 
 } // namespace

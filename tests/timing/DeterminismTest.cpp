@@ -1,5 +1,6 @@
-// Results of the cycle-level model do not depend on the number of host threads: cycles, every
-// statistic, the image and the program's output are identical for 1, 2 and 3 host threads.
+// Results of the cycle-level model do not depend on the number of host threads:
+// cycles, every statistic, the image and the program's output are identical for
+// 1, 2 and 3 host threads.
 #include "TimingTestUtil.h"
 
 #include "trax/sim/DemoPrograms.h"
@@ -40,7 +41,8 @@ TEST(TimingDeterminism, MandelbrotIdenticalForAnyHostThreadCount) {
 }
 
 TEST(TimingDeterminism, FunctionalResultsMatchTheFunctionalSimulator) {
-  // The timing model runs the same step() semantics: same image, same instruction mix.
+  // The timing model runs the same step() semantics: same image, same
+  // instruction mix.
   sim::ProgramBuilder p = sim::mandelbrotProgram(16);
   const uint32_t w = 8, h = 8;
   sim::ChipConfig c = test::chip(2, 4, 1);
@@ -56,7 +58,8 @@ TEST(TimingDeterminism, FunctionalResultsMatchTheFunctionalSimulator) {
   EXPECT_EQ(timed.stats().total.issued, f.stats.instructions);
   const uint32_t fb = image.slot(TRAX_START_FB);
   for (uint32_t k = 0; k < w * h * 3; ++k)
-    ASSERT_EQ(timed.machine->readGlobal(fb + k), functional.readGlobal(fb + k)) << k;
+    ASSERT_EQ(timed.machine->readGlobal(fb + k), functional.readGlobal(fb + k))
+        << k;
 }
 
 } // namespace

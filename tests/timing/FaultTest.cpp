@@ -1,5 +1,6 @@
-// Faulting and deadlocking programs stop the cycle-level run with the functional simulator's
-// report (thread, TM, TP, pc, instruction, address), never a hang or a crash.
+// Faulting and deadlocking programs stop the cycle-level run with the
+// functional simulator's report (thread, TM, TP, pc, instruction, address),
+// never a hang or a crash.
 #include "TimingTestUtil.h"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,8 @@ TEST(TimingFault, GlobalLoadOutOfRange) {
   ASSERT_TRUE(r.result.fault);
   EXPECT_EQ(r.result.fault->kind, sim::FaultKind::GlobalOutOfRange);
   EXPECT_EQ(r.result.fault->thread, 0u);
-  EXPECT_NE(r.result.fault->message.find("ldg"), std::string::npos) << r.result.fault->message;
+  EXPECT_NE(r.result.fault->message.find("ldg"), std::string::npos)
+      << r.result.fault->message;
   EXPECT_NE(r.result.fault->message.find("0x7fffffff"), std::string::npos);
 }
 

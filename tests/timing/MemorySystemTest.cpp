@@ -1,4 +1,5 @@
-// The DRAM model and the cache building blocks on their own, with hand-derived timings.
+// The DRAM model and the cache building blocks on their own, with hand-derived
+// timings.
 #include "trax/timing/Cache.h"
 #include "trax/timing/Dram.h"
 
@@ -22,13 +23,14 @@ TEST(Dram, DefaultTimingsInCycles) {
 TEST(Dram, RowHitEmptyAndConflict) {
   DramConfig c; // 4 channels, 8 banks, 4 KiB rows: 64 lines per row
   DramModel d(c, 64, 1.0);
-  // Line 0: channel 0, bank 0, row 0, closed: 60 + 14 + 14 = 88, data after 5 more.
+  // Line 0: channel 0, bank 0, row 0, closed: 60 + 14 + 14 = 88, data after 5
+  // more.
   EXPECT_EQ(d.read(0, 0), 93u);
-  // Line 4: channel 0, the same row: a row hit, but the bank is busy until its data moved
-  // (88): 88 + 14 = 102, bus free at 93: data at 107.
+  // Line 4: channel 0, the same row: a row hit, but the bank is busy until its
+  // data moved (88): 88 + 14 = 102, bus free at 93: data at 107.
   EXPECT_EQ(d.read(4, 10), 107u);
-  // Line 4 * 64 * 8 = 2048: channel 0, bank 0, row 1: a conflict. Arrives 1000: 1060 +
-  // 14 + 14 + 14 = 1102, data at 1107.
+  // Line 4 * 64 * 8 = 2048: channel 0, bank 0, row 1: a conflict. Arrives 1000:
+  // 1060 + 14 + 14 + 14 = 1102, data at 1107.
   EXPECT_EQ(d.read(2048, 1000), 1107u);
   // Line 1: channel 1, idle: 2000 + 93.
   EXPECT_EQ(d.read(1, 2000), 2093u);
@@ -42,13 +44,15 @@ TEST(Dram, RowHitEmptyAndConflict) {
 }
 
 TEST(Dram, BandwidthLimitsAStream) {
-  // 40 reads of consecutive lines arriving together: 10 per channel, one burst (5 cycles)
-  // after another on each channel's bus, all row hits after the first.
+  // 40 reads of consecutive lines arriving together: 10 per channel, one burst
+  // (5 cycles) after another on each channel's bus, all row hits after the
+  // first.
   DramModel d(DramConfig{}, 64, 1.0);
   uint64_t last = 0;
   for (uint32_t line = 0; line < 40; ++line)
     last = std::max(last, d.read(line, 0));
-  // First: 93; then each next one on the same channel 14 (tCAS) after the previous bus start.
+  // First: 93; then each next one on the same channel 14 (tCAS) after the
+  // previous bus start.
   EXPECT_EQ(last, 93u + 9 * 14);
 }
 
@@ -70,7 +74,8 @@ TEST(Cache, DirectMappedSlotsAndBanks) {
   EXPECT_FALSE(CacheTags::holds(slot, 6));
   CacheTags::fill(slot, 6, 10);
   EXPECT_TRUE(CacheTags::holds(tags.slot(6), 6));
-  EXPECT_EQ(&tags.slot(6 + 512), &slot); // 512 lines: the next capacity's line evicts it
+  EXPECT_EQ(&tags.slot(6 + 512),
+            &slot); // 512 lines: the next capacity's line evicts it
   EXPECT_FALSE(CacheTags::holds(tags.slot(518), 518));
 }
 

@@ -1,6 +1,7 @@
-// The benchmark's ray caster on the Cornell box at a small size: the cycle-level model renders
-// the functional simulator's image, identically for 1 and 2 host threads, and its memory
-// system sees the traffic a ray caster makes.
+// The benchmark's ray caster on the Cornell box at a small size: the
+// cycle-level model renders the functional simulator's image, identically for 1
+// and 2 host threads, and its memory system sees the traffic a ray caster
+// makes.
 #include "RayCastProgram.h"
 #include "TimingTestUtil.h"
 
@@ -11,7 +12,8 @@
 namespace trax::timing {
 namespace {
 
-MemoryImage cornell(uint32_t width, uint32_t height, const sim::ChipConfig &chip) {
+MemoryImage cornell(uint32_t width, uint32_t height,
+                    const sim::ChipConfig &chip) {
   MemoryImage image;
   sim::addFrameBuffer(image, width, height, chip.tms);
   scene::SceneOptions o;
@@ -52,9 +54,12 @@ TEST(TimingRayCast, CornellMatchesFunctionalAndHostThreadCount) {
       ASSERT_EQ(machine.readGlobal(fb + k), functional.readGlobal(fb + k)) << k;
     const TimingStats &s = r.stats;
     test::expectCyclesAccountedFor(s);
-    EXPECT_GT(s.total.l1.hits, s.total.l1.misses); // BVH nodes and triangles are reused
+    EXPECT_GT(s.total.l1.hits,
+              s.total.l1.misses); // BVH nodes and triangles are reused
     EXPECT_GT(s.l2[0].accesses, 0u);
-    EXPECT_GT(s.dram[0].reads + s.dram[1].reads + s.dram[2].reads + s.dram[3].reads, 0u);
+    EXPECT_GT(s.dram[0].reads + s.dram[1].reads + s.dram[2].reads +
+                  s.dram[3].reads,
+              0u);
     EXPECT_EQ(s.total.l1.stores, uint64_t(w) * h * 3);
     EXPECT_EQ(s.atomics, uint64_t(w) * h + chip.tms * chip.tps);
     nlohmann::json j = timingStatsJson(s, config);

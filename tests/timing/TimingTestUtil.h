@@ -1,4 +1,5 @@
-// Helpers for cycle-level tests: run a builder program on a small chip in timing mode.
+// Helpers for cycle-level tests: run a builder program on a small chip in
+// timing mode.
 #pragma once
 
 #include "trax/sim/ProgramBuilder.h"
@@ -16,10 +17,13 @@ struct Run {
   std::string output;
   uint32_t frameBuffer = 0; // word address
   const TimingStats &stats() const { return result.stats; }
-  uint32_t reg(unsigned r, uint32_t thread = 0) const { return machine->thread(thread).regs[r]; }
+  uint32_t reg(unsigned r, uint32_t thread = 0) const {
+    return machine->thread(thread).regs[r];
+  }
 };
 
-inline sim::ChipConfig chip(uint32_t tms = 1, uint32_t tps = 1, unsigned hostThreads = 1) {
+inline sim::ChipConfig chip(uint32_t tms = 1, uint32_t tps = 1,
+                            unsigned hostThreads = 1) {
   sim::ChipConfig c;
   c.tms = tms;
   c.tps = tps;
@@ -35,8 +39,10 @@ inline TimingConfig config(const std::string &lines = "") {
   return c;
 }
 
-inline Run run(const sim::ProgramBuilder &b, const sim::ChipConfig &chipConfig = chip(),
-               const TimingConfig &timing = config(), uint32_t width = 4, uint32_t height = 4) {
+inline Run run(const sim::ProgramBuilder &b,
+               const sim::ChipConfig &chipConfig = chip(),
+               const TimingConfig &timing = config(), uint32_t width = 4,
+               uint32_t height = 4) {
   Run r;
   sim::Program p = b.program("test.elf");
   MemoryImage image;
@@ -48,7 +54,8 @@ inline Run run(const sim::ProgramBuilder &b, const sim::ChipConfig &chipConfig =
   return r;
 }
 
-// Every TP's every cycle is exactly one of: an issue, a stall of some kind, halted.
+// Every TP's every cycle is exactly one of: an issue, a stall of some kind,
+// halted.
 inline void expectCyclesAccountedFor(const TimingStats &s) {
   EXPECT_EQ(s.total.issued + s.total.stallCycles() + s.total.haltedCycles,
             uint64_t(s.tms) * s.tps * s.cycles);

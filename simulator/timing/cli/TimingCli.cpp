@@ -1,8 +1,8 @@
 #include "trax/timing/TimingCli.h"
 
+#include "trax/debuginfo/FaultLocation.h"
 #include "trax/timing/Progress.h"
 #include "trax/timing/TimingMachine.h"
-#include "trax/debuginfo/FaultLocation.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -12,29 +12,38 @@
 namespace trax::timing {
 
 void addTimingOptions(CLI::App &app, TimingCliOptions &o) {
-  app.add_flag("--timing", o.enabled,
-               "cycle-level simulation (docs/timing.md): cycles, stalls, caches, DRAM");
+  app.add_flag(
+      "--timing", o.enabled,
+      "cycle-level simulation (docs/timing.md): cycles, stalls, caches, DRAM");
   app.add_option("--config-file", o.configFile,
-                 "timing configuration (simtrax's format and TRaX's keywords; implies --timing)")
+                 "timing configuration (simtrax's format and TRaX's keywords; "
+                 "implies --timing)")
       ->check(CLI::ExistingFile);
   app.add_flag("--l1-off", o.l1Off, "timing: no L1 data caches");
   app.add_flag("--l2-off", o.l2Off, "timing: no L2 caches");
   app.add_flag("--disable-usimm,--flat-dram", o.flatDram,
-               "timing: every DRAM access takes the MEMORY latency (no channels, banks, rows)");
-  app.add_option("--num-icaches", o.numIcaches, "timing: instruction caches per TM")
+               "timing: every DRAM access takes the MEMORY latency (no "
+               "channels, banks, rows)");
+  app.add_option("--num-icaches", o.numIcaches,
+                 "timing: instruction caches per TM")
       ->check(CLI::Range(1u, 1024u));
-  app.add_option("--num-icache-banks", o.icacheBanks, "timing: banks per instruction cache")
+  app.add_option("--num-icache-banks", o.icacheBanks,
+                 "timing: banks per instruction cache")
       ->check(CLI::Range(1u, 1024u));
-  app.add_option("--clock-ghz", o.clockGHz, "timing: clock frequency for times and bandwidths")
+  app.add_option("--clock-ghz", o.clockGHz,
+                 "timing: clock frequency for times and bandwidths")
       ->check(CLI::Range(0.001, 1000.0));
-  app.add_option("--stop-cycle", o.stopCycle, "timing: stop after this many cycles");
+  app.add_option("--stop-cycle", o.stopCycle,
+                 "timing: stop after this many cycles");
   app.add_option("--progress", o.progress,
-                 "timing: progress bar on stderr: auto (when it is a terminal), on, off")
+                 "timing: progress bar on stderr: auto (when it is a "
+                 "terminal), on, off")
       ->check(CLI::IsMember({"auto", "on", "off"}));
 }
 
 TimingConfig timingConfigFrom(const TimingCliOptions &o) {
-  TimingConfig c = o.configFile.empty() ? TimingConfig{} : loadTimingConfigFile(o.configFile);
+  TimingConfig c = o.configFile.empty() ? TimingConfig{}
+                                        : loadTimingConfigFile(o.configFile);
   if (o.l1Off)
     c.l1.enabled = false;
   if (o.l2Off)
@@ -59,22 +68,31 @@ int runTimingMode(const sim::Program &program, const sim::ChipConfig &chip,
   TimingOptions run;
   run.stopCycle = o.stopCycle;
   const bool showProgress =
-      o.progress == "on" || (o.progress == "auto" && !files.quiet && isatty(STDERR_FILENO));
+      o.progress == "on" ||
+      (o.progress == "auto" && !files.quiet && isatty(STDERR_FILENO));
   std::optional<ProgressBar> bar;
   if (showProgress) {
     bar.emplace(stderr);
-    // TRaX programs hand out pixels with atomicinc on global register 0: its value over the
-    // pixel count is how far the frame is (or the cycle over --stop-cycle, if that is nearer).
-    const uint64_t pixels = uint64_t(image.slot(TRAX_XRES)) * image.slot(TRAX_YRES);
+    // TRaX programs hand out pixels with atomicinc on global register 0: its
+    // value over the pixel count is how far the frame is (or the cycle over
+    // --stop-cycle, if that is nearer).
+    const uint64_t pixels =
+        uint64_t(image.slot(TRAX_XRES)) * image.slot(TRAX_YRES);
     run.progress = [&, pixels](uint64_t cycle, uint64_t instructions) {
-      double done = pixels ? std::min(1.0, double(machine.globalRegister(0)) / double(pixels)) : 0;
+      double done = pixels ? std::min(1.0, double(machine.globalRegister(0)) /
+                                               double(pixels))
+                           : 0;
       if (o.stopCycle)
-        done = std::max(done, std::min(1.0, double(cycle) / double(o.stopCycle)));
+        done =
+            std::max(done, std::min(1.0, double(cycle) / double(o.stopCycle)));
       bar->update(cycle, instructions, done);
     };
   }
   TimingResult result = machine.run(
-      [](std::string_view bytes) { std::fwrite(bytes.data(), 1, bytes.size(), stdout); }, run);
+      [](std::string_view bytes) {
+        std::fwrite(bytes.data(), 1, bytes.size(), stdout);
+      },
+      run);
   if (bar)
     bar->finish();
   std::fflush(stdout);
@@ -83,7 +101,8 @@ int runTimingMode(const sim::Program &program, const sim::ChipConfig &chip,
   if (!files.statsFile.empty()) {
     nlohmann::json j = timingStatsJson(result.stats, config);
     j["program"] = files.programName;
-    j["fault"] = result.fault ? nlohmann::json(result.fault->message) : nlohmann::json(nullptr);
+    j["fault"] = result.fault ? nlohmann::json(result.fault->message)
+                              : nlohmann::json(nullptr);
     std::ofstream js(files.statsFile);
     js << j.dump(2) << "\n";
     if (!js)
@@ -91,10 +110,11 @@ int runTimingMode(const sim::Program &program, const sim::ChipConfig &chip,
   }
   if (result.fault) {
     std::fprintf(stderr, "trax-sim: %s\n", result.fault->message.c_str());
-    std::fputs(debuginfo::faultLocationText(
-                   *result.fault, debuginfo::SourceMap::fromFile(files.programName))
-                   .c_str(),
-               stderr);
+    std::fputs(
+        debuginfo::faultLocationText(
+            *result.fault, debuginfo::SourceMap::fromFile(files.programName))
+            .c_str(),
+        stderr);
     return 1;
   }
   if (files.writeImage) {

@@ -1,7 +1,8 @@
-// Runs the items of one epoch (the TMs to simulate) on N host threads, the caller included,
-// and returns when every item is done. Items are claimed one at a time, so a host thread that
-// is descheduled (a loaded host) only means the others do its share: the caller never waits
-// for a thread that has nothing left to do. Idle workers spin briefly, then yield.
+// Runs the items of one epoch (the TMs to simulate) on N host threads, the
+// caller included, and returns when every item is done. Items are claimed one
+// at a time, so a host thread that is descheduled (a loaded host) only means
+// the others do its share: the caller never waits for a thread that has nothing
+// left to do. Idle workers spin briefly, then yield.
 #pragma once
 
 #include <atomic>
@@ -20,7 +21,8 @@ public:
   EpochPool &operator=(const EpochPool &) = delete;
 
   unsigned workers() const { return workers_; }
-  // Calls item(k) once for every k in [0, count), concurrently; returns when all are done.
+  // Calls item(k) once for every k in [0, count), concurrently; returns when
+  // all are done.
   void run(uint32_t count, const std::function<void(uint32_t)> &item);
 
 private:

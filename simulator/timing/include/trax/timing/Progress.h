@@ -1,5 +1,6 @@
-// A one-line progress bar for long cycle-level runs: simulated cycles, instructions, host
-// speed and an estimate of the time left. trax-sim shows it only when stderr is a terminal.
+// A one-line progress bar for long cycle-level runs: simulated cycles,
+// instructions, host speed and an estimate of the time left. trax-sim shows it
+// only when stderr is a terminal.
 #pragma once
 
 #include <chrono>

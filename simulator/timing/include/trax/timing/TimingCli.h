@@ -1,5 +1,6 @@
-// trax-sim's cycle-level mode (`--timing`): its options and the run, kept beside the model so
-// that trax-sim's own files only declare them and hand over.
+// trax-sim's cycle-level mode (`--timing`): its options and the run, kept
+// beside the model so that trax-sim's own files only declare them and hand
+// over.
 #pragma once
 
 #include "trax/MemoryImage.h"
@@ -27,7 +28,8 @@ struct TimingCliOptions {
   bool active() const { return enabled || !configFile.empty(); }
 };
 
-// Declares --timing, --config-file, --l1-off, --l2-off, --disable-usimm, --num-icaches,
+// Declares --timing, --config-file, --l1-off, --l2-off, --disable-usimm,
+// --num-icaches,
 // --num-icache-banks, --clock-ghz, --stop-cycle and --progress.
 void addTimingOptions(CLI::App &app, TimingCliOptions &options);
 
@@ -44,8 +46,9 @@ struct TimingRunFiles {
   uint32_t frameBufferWords = 0;
 };
 
-// Runs the program on the cycle-level model; returns trax-sim's exit status (0, or 1 when the
-// program faulted). Program output goes to stdout, the summary and progress to stderr.
+// Runs the program on the cycle-level model; returns trax-sim's exit status (0,
+// or 1 when the program faulted). Program output goes to stdout, the summary
+// and progress to stderr.
 int runTimingMode(const sim::Program &program, const sim::ChipConfig &chip,
                   const MemoryImage &image, const TimingCliOptions &options,
                   const TimingRunFiles &files);

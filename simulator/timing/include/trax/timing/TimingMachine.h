@@ -1,8 +1,9 @@
-// The cycle-level TRaX chip (docs/timing.md): TMs of in-order, single-issue TPs with a
-// register scoreboard, shared pipelined functional units per TM, banked instruction caches,
-// an L1 per TM, an L2 per group of TMs, DRAM, global-register atomics and barriers.
-// Instructions execute through the functional simulator's step() (one definition of each
-// instruction's semantics); this model only decides in which cycle each one issues.
+// The cycle-level TRaX chip (docs/timing.md): TMs of in-order, single-issue TPs
+// with a register scoreboard, shared pipelined functional units per TM, banked
+// instruction caches, an L1 per TM, an L2 per group of TMs, DRAM,
+// global-register atomics and barriers. Instructions execute through the
+// functional simulator's step() (one definition of each instruction's
+// semantics); this model only decides in which cycle each one issues.
 #pragma once
 
 #include "trax/MemoryImage.h"
@@ -18,8 +19,10 @@
 namespace trax::timing {
 
 struct TimingOptions {
-  uint64_t stopCycle = 0; // 0: run to the end; else stop at the first epoch at or past it
-  // Called from the simulating thread now and then with the cycle and instructions so far.
+  uint64_t stopCycle =
+      0; // 0: run to the end; else stop at the first epoch at or past it
+  // Called from the simulating thread now and then with the cycle and
+  // instructions so far.
   std::function<void(uint64_t cycle, uint64_t instructions)> progress;
 };
 
@@ -30,16 +33,18 @@ struct TimingResult {
 
 class TimingMachine {
 public:
-  // Throws sim::ConfigError (chip) or TimingConfigError (timing) for impossible set-ups.
+  // Throws sim::ConfigError (chip) or TimingConfigError (timing) for impossible
+  // set-ups.
   TimingMachine(const sim::Program &program, const sim::ChipConfig &chip,
                 const TimingConfig &config, const MemoryImage &image);
   ~TimingMachine();
   TimingMachine(const TimingMachine &) = delete;
   TimingMachine &operator=(const TimingMachine &) = delete;
 
-  // Runs until every thread halts, one faults, or options.stopCycle. Program output goes to
-  // `sink` in thread-id order at the end of every epoch.
-  TimingResult run(const sim::OutputSink &sink, const TimingOptions &options = {});
+  // Runs until every thread halts, one faults, or options.stopCycle. Program
+  // output goes to `sink` in thread-id order at the end of every epoch.
+  TimingResult run(const sim::OutputSink &sink,
+                   const TimingOptions &options = {});
 
   uint32_t readGlobal(uint32_t address) const;
   uint32_t numThreads() const;
