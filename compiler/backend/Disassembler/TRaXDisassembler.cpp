@@ -23,6 +23,9 @@
 
 using namespace llvm;
 
+// The generated decoder tables use LLVM_DEBUG, which needs this in builds without NDEBUG.
+#define DEBUG_TYPE "trax-disassembler"
+
 using DecodeStatus = MCDisassembler::DecodeStatus;
 
 namespace {
