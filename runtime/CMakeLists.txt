@@ -57,5 +57,14 @@ if(TARGET trax_scene AND trax_scene_api)
   target_link_libraries(trax_host PRIVATE trax_scene)
 endif()
 
+# Flags a --host program needs to link this library (a sanitizer build of the tree makes an
+# instrumented libtrax_host.so, whose programs need the sanitizer runtime too).
+set(trax_host_flags)
+if(TRAX_SANITIZE OR TRAX_FUZZ)
+  set(trax_host_flags "-fsanitize=address,undefined")
+endif()
+file(WRITE ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/trax/host-flags.txt "${trax_host_flags}\n")
+install(FILES ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/trax/host-flags.txt DESTINATION lib/trax)
+
 install(DIRECTORY include/ DESTINATION include/trax-runtime)
 install(TARGETS trax_host LIBRARY DESTINATION lib)

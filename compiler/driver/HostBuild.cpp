@@ -2,6 +2,7 @@
 
 #include "FrontEnd.h"
 
+#include <llvm/Support/MemoryBuffer.h>
 #include <llvm/Support/Program.h>
 #include <llvm/Support/raw_ostream.h>
 
@@ -32,6 +33,16 @@ int buildForHost(const Options &options, const Toolchain &toolchain) {
       "-DTRAX_HOST=1", "-isystem", toolchain.runtimeInclude};
   if (options.debugInfo)
     args.push_back("-g");
+  // Flags the host runtime was built with that its programs need too
+  // (sanitizers).
+  if (auto flags = llvm::MemoryBuffer::getFile(toolchain.hostLibraryDir +
+                                               "/trax/host-flags.txt")) {
+    llvm::SmallVector<llvm::StringRef, 4> words;
+    (*flags)->getBuffer().split(words, ' ', -1, false);
+    for (llvm::StringRef w : words)
+      if (!w.trim().empty())
+        args.push_back(w.trim().str());
+  }
   for (const std::string &a : options.frontEndArgs)
     args.push_back(a);
   if (options.stage == Stage::Compile)
