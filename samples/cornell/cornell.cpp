@@ -1,0 +1,79 @@
+// The Cornell box ray cast from the scene in global memory (run with
+// --model cornell.obj --view-file cornell.view --light-file cornell.light):
+// primary rays from the .view camera through the BVH, a point light with hard
+// shadows (any-hit shadow rays from ulp-offset origins), and Lambert plus Phong
+// shading from each triangle's MTL material (Ka, Kd, Ks).
+#include "trax.hpp"
+#include "trax/intersect.hpp"
+
+using trax::Color;
+using trax::Point;
+using trax::Ray;
+using trax::Vector;
+
+namespace {
+
+constexpr float ambientLight = 0.1f;
+constexpr float phongExponent = 32.0f; // the layout carries no Ns
+constexpr float noHit = 1e30f;
+
+struct Material {
+  Color ambient, diffuse, specular;
+};
+
+// Words 1-9 of a 25-word material: Ka, Kd, Ks (docs/memory-layout.md).
+Material loadMaterial(int materials, int id) {
+  int a = materials + 25 * id;
+  return {Color(loadf(a, 1), loadf(a, 2), loadf(a, 3)),
+          Color(loadf(a, 4), loadf(a, 5), loadf(a, 6)),
+          Color(loadf(a, 7), loadf(a, 8), loadf(a, 9))};
+}
+
+Color loadColor(int address) {
+  return {loadf(address, 0), loadf(address, 1), loadf(address, 2)};
+}
+
+Color shade(const trax::rt::Bvh &bvh, const Ray &ray) {
+  trax::rt::SceneHit hit = bvh.closestHit(ray, 0.0f, noHit);
+  if (!hit.found())
+    return loadColor(GetBackground());
+  Material m = loadMaterial(GetMaterials(), hit.materialId());
+  Point p = hit.point();
+  Vector n = trax::rt::triangleNormal(hit.triangle);
+  if (n.dot(ray.direction) > 0.0f) // the side the ray sees
+    n = -n;
+  Color color = m.ambient * ambientLight;
+  Point light(loadf(GetLight(), 0), loadf(GetLight(), 1), loadf(GetLight(), 2));
+  Vector toLight = light - p;
+  float distance = toLight.length();
+  Vector l = toLight * (1.0f / distance);
+  float lambert = n.dot(l);
+  if (lambert <= 0.0f)
+    return color;
+  Point origin = trax::rt::offsetRayOrigin(p, n);
+  if (bvh.anyHit(Ray{origin, l}, 0.0f, (light - origin).length()))
+    return color; // in shadow
+  color += m.diffuse * lambert;
+  Vector reflected = n * (2.0f * lambert) - l;
+  float highlight = -reflected.dot(ray.direction);
+  if (highlight > 0.0f)
+    color += m.specular * trax::pow(highlight, phongExponent);
+  return color;
+}
+
+} // namespace
+
+void trax_main() {
+  trax::Image image;
+  trax::Camera camera = trax::Camera::fromGlobalMemory(GetCamera());
+  trax::rt::Bvh bvh(GetBVH());
+  float invWidth = GetInvXRes(), invHeight = GetInvYRes();
+  for (int pixel = atomicinc(0); pixel < image.pixels(); pixel = atomicinc(0)) {
+    int x = pixel % image.width(), y = pixel / image.width();
+    Ray ray = camera.ray((x + 0.5f) * invWidth, (y + 0.5f) * invHeight);
+    Color c = shade(bvh, ray);
+    image.set(x, y,
+              Color(trax::fmin(c.r, 1.0f), trax::fmin(c.g, 1.0f),
+                    trax::fmin(c.b, 1.0f)));
+  }
+}

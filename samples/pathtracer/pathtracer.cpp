@@ -1,0 +1,149 @@
+// A diffuse path tracer on the Cornell box (run with --model and --view-file
+// from samples/cornell and --light-file pathtracer.light): NUM_SAMPLES jittered
+// samples per pixel
+// (--num-samples), paths of RAY_DEPTH bounces (--ray-depth), cosine-weighted
+// bounce directions, and next-event estimation towards the
+// point light at every vertex (any-hit shadow rays from ulp-offset origins).
+// Surfaces are Lambertian with the MTL's Kd.
+//
+// Sample s of a pixel uses Hammersley point s % 64 of the scene's table
+// (START_HAMMERSLEY: dimensions 0-1 for the pixel jitter, 2-7 for three
+// bounces), rotated per pixel and dimension by a hash (Cranley-Patterson), so
+// a pixel's samples depend on the pixel only: trax_rand's stream belongs to a
+// thread, and which thread takes which pixel differs from run to run and
+// between trax-sim and --host.
+#include "trax.hpp"
+#include "trax/intersect.hpp"
+
+using trax::Color;
+using trax::Point;
+using trax::Ray;
+using trax::Vector;
+
+namespace {
+
+// Radiant intensity of the point light (pathtracer.light: 400 mm above the
+// floor, Kd / pi * I / r^2 ~ 0.44 there).
+constexpr float lightIntensity = 3e5f;
+// Near the light 1/r^2 would turn the surface around it (and every path that
+// bounces there) into fireflies: closer than 10 cm the falloff stops growing.
+constexpr float minLightDistance2 = 100.0f * 100.0f;
+constexpr float noHit = 1e30f;
+
+Color diffuseOf(int materials, int id) {
+  int a = materials + 25 * id + 4; // Kd (docs/memory-layout.md)
+  return {loadf(a, 0), loadf(a, 1), loadf(a, 2)};
+}
+
+// An integer hash with good avalanche (Wellons' lowbias32).
+unsigned hash(unsigned x) {
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+
+// Dimension `dim` of sample `s` of `pixel`, in [0, 1).
+class PixelSampler {
+public:
+  PixelSampler(int pixel, int hammersley)
+      : pixel_(static_cast<unsigned>(pixel)), table_(hammersley) {}
+  float get(int s, int dim) const {
+    unsigned key = hash(pixel_ * 0x9e3779b9u +
+                        static_cast<unsigned>(s / 64) * 0x85ebca6bu +
+                        static_cast<unsigned>(dim));
+    float rotation = static_cast<float>(key >> 8) * 0x1p-24f;
+    float base = dim < 8 ? loadf(table_, 8 * (s % 64) + dim) : 0.0f;
+    float v = base + rotation;
+    return v >= 1.0f ? v - 1.0f : v;
+  }
+
+private:
+  unsigned pixel_;
+  int table_;
+};
+
+// Two unit vectors completing n to an orthonormal basis (Duff et al. 2017).
+void basis(const Vector &n, Vector &b1, Vector &b2) {
+  float sign = trax::copysign(1.0f, n.z);
+  float a = -1.0f / (sign + n.z);
+  float b = n.x * n.y * a;
+  b1 = Vector(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
+  b2 = Vector(b, sign + n.y * n.y * a, -n.y);
+}
+
+// A cosine-distributed direction around n (its pdf cancels Lambert's cosine
+// and 1/pi, so the path's throughput is multiplied by Kd alone).
+Vector cosineDirection(const Vector &n, float r1, float r2) {
+  float phi = 2.0f * trax::pi * r1;
+  float r = trax::sqrt(r2);
+  Vector b1, b2;
+  basis(n, b1, b2);
+  return (b1 * (r * trax::cos(phi)) + b2 * (r * trax::sin(phi)) +
+          n * trax::sqrt(trax::fmax(0.0f, 1.0f - r2)))
+      .normalized();
+}
+
+Color radiance(const trax::rt::Bvh &bvh, const Ray &cameraRay, int depth,
+               const Point &light, int materials, const PixelSampler &sampler,
+               int sample) {
+  Color result, throughput(1, 1, 1);
+  Ray ray = cameraRay;
+  for (int bounce = 0; bounce < depth; ++bounce) {
+    trax::rt::SceneHit hit = bvh.closestHit(ray, 0.0f, noHit);
+    if (!hit.found())
+      break; // the box is closed but for the camera's side: no sky
+    Color kd = diffuseOf(materials, hit.materialId());
+    Point p = hit.point();
+    Vector n = trax::rt::triangleNormal(hit.triangle);
+    if (n.dot(ray.direction) > 0.0f)
+      n = -n;
+    Point origin = trax::rt::offsetRayOrigin(p, n);
+    // Direct light: Kd / pi * I * cos / r^2 when the light is visible.
+    Vector toLight = light - origin;
+    float distance2 = toLight.lengthSquared();
+    float distance = trax::sqrt(distance2);
+    Vector l = toLight * (1.0f / distance);
+    float cosine = n.dot(l);
+    if (cosine > 0.0f && !bvh.anyHit(Ray{origin, l}, 0.0f, distance))
+      result += throughput * kd *
+                (lightIntensity * cosine /
+                 (trax::pi * trax::fmax(distance2, minLightDistance2)));
+    throughput = throughput * kd;
+    ray = Ray{origin, cosineDirection(n, sampler.get(sample, 2 + 2 * bounce),
+                                      sampler.get(sample, 3 + 2 * bounce))};
+  }
+  return result;
+}
+
+} // namespace
+
+void trax_main() {
+  trax::Image image;
+  trax::Camera camera = trax::Camera::fromGlobalMemory(GetCamera());
+  trax::rt::Bvh bvh(GetBVH());
+  int samples = loadi(0, TRAX_NUM_SAMPLES), depth = loadi(0, TRAX_RAY_DEPTH);
+  int materials = GetMaterials();
+  int hammersley = loadi(0, TRAX_START_HAMMERSLEY);
+  Point light(loadf(GetLight(), 0), loadf(GetLight(), 1), loadf(GetLight(), 2));
+  float invWidth = GetInvXRes(), invHeight = GetInvYRes();
+  float invSamples = 1.0f / static_cast<float>(samples);
+  for (int pixel = atomicinc(0); pixel < image.pixels(); pixel = atomicinc(0)) {
+    int x = pixel % image.width(), y = pixel / image.width();
+    Color sum;
+    PixelSampler sampler(pixel, hammersley);
+    for (int s = 0; s < samples; ++s) {
+      float jx = sampler.get(s, 0), jy = sampler.get(s, 1);
+      Ray ray = camera.ray((x + jx) * invWidth, (y + jy) * invHeight);
+      sum += radiance(bvh, ray, depth, light, materials, sampler, s);
+    }
+    Color c = sum * invSamples;
+    // Clamp, then gamma 2 for display.
+    image.set(x, y,
+              Color(trax::sqrt(trax::fmin(c.r, 1.0f)),
+                    trax::sqrt(trax::fmin(c.g, 1.0f)),
+                    trax::sqrt(trax::fmin(c.b, 1.0f))));
+  }
+}
