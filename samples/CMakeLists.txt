@@ -15,7 +15,7 @@ if(TARGET TRaX AND TARGET trax-ld)
   set(trax_sample_no_trax)
 endif()
 
-set(trax_samples helloworld gradient mandelbrot spheres)
+set(trax_samples helloworld gradient mandelbrot spheres spheres-many cornell pathtracer)
 foreach(sample ${trax_samples})
   trax_add_executable(${sample} SOURCES ${sample}/${sample}.cpp HOST ${trax_sample_no_trax})
   set(sim_args)
@@ -26,5 +26,7 @@ foreach(sample ${trax_samples})
     COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/tests/driver/run_sample.py ${sample}
       --host-program $<TARGET_PROPERTY:${sample}-host,TRAX_OUTPUT> ${sim_args}
       --work-dir ${CMAKE_CURRENT_BINARY_DIR}/${sample}-run
-      --expected ${CMAKE_CURRENT_SOURCE_DIR}/${sample}/expected.txt)
+      --expected ${CMAKE_CURRENT_SOURCE_DIR}/${sample}/expected.txt
+    # Scene files named in expected.txt's args are relative to the sample's directory.
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${sample})
 endforeach()
