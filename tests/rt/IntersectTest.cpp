@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -208,6 +209,27 @@ TEST(Triangle, KnownHitBarycentricsAndMisses) {
     }
 }
 
+// Moller-Trumbore in float, the common non-watertight test: the control that
+// shows the mesh test below can tell the difference.
+bool mollerTrumbore(const Ray &ray, const Point &p0, const Point &p1,
+                    const Point &p2) {
+  Vector e1 = p1 - p0, e2 = p2 - p0;
+  Vector pv = ray.direction.cross(e2);
+  float det = e1.dot(pv);
+  if (det == 0.0f)
+    return false;
+  float inv = 1.0f / det;
+  Vector tv = ray.origin - p0;
+  float u = tv.dot(pv) * inv;
+  if (u < 0.0f || u > 1.0f)
+    return false;
+  Vector qv = tv.cross(e1);
+  float v = ray.direction.dot(qv) * inv;
+  if (v < 0.0f || u + v > 1.0f)
+    return false;
+  return e2.dot(qv) * inv > 0.0f;
+}
+
 // A jittered grid mesh: rays aimed exactly at its shared edges and vertices
 // from random origins hit at least one triangle, always.
 TEST(Triangle, WatertightOnSharedEdges) {
@@ -228,7 +250,7 @@ TEST(Triangle, WatertightOnSharedEdges) {
       mesh.push_back({grid[i][j], grid[i + 1][j], grid[i + 1][j + 1]});
       mesh.push_back({grid[i][j], grid[i + 1][j + 1], grid[i][j + 1]});
     }
-  int rays = 0, leaks = 0;
+  int rays = 0, leaks = 0, controlLeaks = 0;
   for (int k = 0; k < 30000; ++k) {
     // An interior edge (horizontal, vertical or diagonal) and a point on it.
     int i = 1 + k % (n - 1), j = 1 + (k / 7) % (n - 1);
@@ -243,16 +265,21 @@ TEST(Triangle, WatertightOnSharedEdges) {
                  target.z + (k % 2 ? 20.0f : -20.0f) * (0.2f + u01(rng)));
     Ray ray{origin, (target - origin).normalized()};
     rt::TriangleRay r(ray);
-    bool any = false;
+    bool any = false, control = false;
     for (const Tri &t : mesh) {
       rt::TriangleHit hit;
       any |= rt::intersectTriangle(r, t.a, t.b, t.c, 0.0f, inf, hit);
+      control |= mollerTrumbore(ray, t.a, t.b, t.c);
     }
     ++rays;
     leaks += !any;
+    controlLeaks += !control;
   }
   EXPECT_EQ(rays, 30000);
   EXPECT_EQ(leaks, 0);
+  EXPECT_GT(controlLeaks, 0) << "the rays do not probe the edges finely enough";
+  std::printf("Moller-Trumbore lets %d of %d edge rays through\n", controlLeaks,
+              rays);
 }
 
 // --- secondary-ray origins ---
