@@ -22,6 +22,9 @@
 #include <vector>
 
 extern "C" void trax_main();
+// The program's .trax.slots mask, defined by `trax-cc --host` (absent in a
+// program linked otherwise: then every part the files allow is built).
+extern "C" const unsigned long long trax_host_slots_read __attribute__((weak));
 
 namespace trax::host {
 extern uint32_t *memory;
@@ -109,8 +112,10 @@ trax::MemoryImage buildImage(const HostOptions &o) {
   s.numTMs = o.machine.tms;
   s.numThreads = o.machine.tms * o.machine.tps;
   s.memoryWords = o.globalWords;
-  trax::scene::addSceneParts(
-      s, image); // no slot mask on the host: every part the files allow
+  // The parts trax-sim builds for this program, at the same addresses.
+  if (&trax_host_slots_read != nullptr)
+    s.slotsRead = trax_host_slots_read;
+  trax::scene::addSceneParts(s, image);
 #else
   if (!o.model.empty() || !o.viewFile.empty() || !o.lightFile.empty())
     throw std::runtime_error(
