@@ -13,8 +13,11 @@ jobs=${TRAX_JOBS:-$(nproc)}
 build=${TRAX_SANITIZE_BUILD_DIR:-$root/build-sanitize}
 "$root/scripts/setup-deps.sh"
 
-# Any report fails the test that hit it; leaks count.
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}
+# Any report fails the test that hit it; leaks count. allow_user_poisoning=0: LLVM's
+# BumpPtrAllocator poisons slabs from the instrumented code inlined into our files, while the
+# uninstrumented libLLVM allocates from the same slabs without unpoisoning (false
+# use-after-poison on every MCExpr; docs/reliability.md).
+export ASAN_OPTIONS=${ASAN_OPTIONS:-allow_user_poisoning=0:detect_leaks=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
 if [ ! -f "$build/build.ninja" ]; then
