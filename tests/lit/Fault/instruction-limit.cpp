@@ -12,4 +12,6 @@ __attribute__((noinline)) void spin() {
 void trax_main() { spin(); }
 
 // CHECK: trax-sim: fault in thread 0 (TM 0, TP 0) at pc 0x{{[0-9a-f]+}} `{{.*}}`: {{.*}}instruction limit{{.*}}; the thread executed 5000 instructions
-// CHECK-NEXT: at {{.*}}inlined into spin at {{.*}}instruction-limit.cpp:9:
+// The limit lands on the loop's ginc (inlined atomicinc, line 9) or on its back-edge jump
+// (the for, line 8), depending on how many instructions the start-up code takes.
+// CHECK-NEXT: {{at .*inlined into spin at .*instruction-limit.cpp:9:|at spin at .*instruction-limit.cpp:8:}}
