@@ -298,6 +298,30 @@ TEST(Offset, NearTheOriginUsesAFloatStep) {
   EXPECT_EQ(q.x, 1000.0f);
 }
 
+// A wall in the plane x = 0 of a box 560 units wide, two triangles: shadow
+// rays from offset points on it never hit either triangle. (With the paper's
+// fixed 1/65536 step near zero, rays towards the Cornell box's light re-hit
+// the wall's other triangle.)
+TEST(Offset, LargeWallThroughTheOriginPlane) {
+  Point a(0, 0, 559.2f), b(0, 0, 0), c(0, 548.8f, 0), d(0, 548.8f, 559.2f);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f), s11(-1.0f, 1.0f);
+  const Vector n(1, 0, 0);
+  int selfHits = 0;
+  for (int k = 0; k < 20000; ++k) {
+    float u = u01(rng), v = u01(rng) * (1 - u);
+    bool first = k % 2 == 0;
+    Point p =
+        first ? a + (b - a) * u + (c - a) * v : a + (c - a) * u + (d - a) * v;
+    Vector dir = unit(0.05f + u01(rng), s11(rng), s11(rng));
+    rt::TriangleRay r(Ray{rt::offsetRayOrigin(p, n), dir});
+    rt::TriangleHit hit;
+    selfHits += rt::intersectTriangle(r, a, b, c, 0.0f, inf, hit) ||
+                rt::intersectTriangle(r, a, c, d, 0.0f, inf, hit);
+  }
+  EXPECT_EQ(selfHits, 0);
+}
+
 // Points on triangles with large coordinates, computed from barycentrics: a
 // ray leaving from the offset origin into the normal's hemisphere never hits
 // its own triangle.
