@@ -21,9 +21,10 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-allow_user_poisoning=0:detect_leaks=1:strict
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
 if [ ! -f "$build/build.ninja" ]; then
-  # -O1 -g1: reports with source lines, and a build about as quick as -O2's.
+  # -O1 -g1: reports with source lines, a build about as quick as -O2's. NDEBUG as in Debian's
+  # libLLVM: some LLVM classes differ without it, and the backend plugin then crashes.
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-    "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" "-DCMAKE_C_FLAGS_RELEASE=-O1 -g1" \
+    "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O1 -g1 -DNDEBUG" \
     -DCMAKE_C_COMPILER=clang-19 -DCMAKE_CXX_COMPILER=clang++-19 -DTRAX_FUZZ=ON \
     -DTRAX_FUZZ_SECONDS="${TRAX_FUZZ_SECONDS:-15}"
 fi
