@@ -31,7 +31,7 @@ if(TARGET trax-sim AND TARGET trax-mkdemo)
       --model ${sample}/cornell.obj --view-file ${sample}/cornell.view \
       --light-file ${sample}/cornell.light --width 16 --height 8 --explain-layout")
   set_tests_properties(scene.trax-sim.explain-layout PROPERTIES PASS_REGULAR_EXPRESSION
-    "frame buffer +built +64 +384.*BVH nodes +built.*triangles +built +[0-9]+ +352.*camera +built.*Hammersley table +built")
+    "frame buffer +built +41 +384.*BVH nodes +built.*triangles +built +[0-9]+ +352.*camera +built.*Hammersley table +built")
   add_test(NAME scene.trax-sim.runs-with-scene
     COMMAND sh -c "$<TARGET_FILE:trax-mkdemo> -o ${demo}.run && $<TARGET_FILE:trax-sim> \
       ${demo}.run --tms 1 --tps 2 --width 8 --height 8 --model ${sample}/cornell.obj \

@@ -168,7 +168,7 @@ def check(args):
     expect(slots[39] == len(materials), 'NUM_MATLS')
 
     # Addresses, part by part, with simtrax's gaps and alignment.
-    fb = 64
+    fb = 41  # simtrax's first word after the header
     expect(slots[7] == fb, 'START_FB')
     expect(slots[31] == fb + 3 * W * H, 'START_ZBUFFER')
     matls = fb + 4 * W * H

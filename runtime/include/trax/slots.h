@@ -31,7 +31,8 @@
 #define TRAX_NUM_TMS 35
 #define TRAX_NUM_MATLS 39
 
-// Words 0..TRAX_HEADER_WORDS-1 are the header; the first part starts after it.
-#define TRAX_HEADER_WORDS 64
+// Words 0..TRAX_HEADER_WORDS-1 are the header; the first part (the frame buffer) starts after
+// it, at word 41 as in simtrax, so every part has simtrax's absolute address.
+#define TRAX_HEADER_WORDS 41
 
 #endif
