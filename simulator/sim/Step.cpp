@@ -135,18 +135,10 @@ StepResult step(ThreadState &t, const ExecContext &ctx, bool resolveSync) {
   uint32_t *const G = ctx.globalMemory;
   const uint32_t localLimit = ctx.localStoreSize - LocalStoreBase;
   const uint32_t textBytes = 4 * ctx.textWords;
+  const uint64_t globalWords = ctx.globalWords;
   if (!resolveSync)
     ++t.executed;
 
-#undef RS1
-#define RS1 (R[I->rs1])
-#define RS2 (R[I->rs2])
-#define RS3 (R[I->rs3])
-#define IMM (I->imm)
-#define F1 asFloat(RS1)
-#define F2 asFloat(RS2)
-#define WRD(v) (R[I->rd] = static_cast<uint32_t>(v))
-#define WFD(f) WRD(canonical(f))
 #define PC_BYTES (ctx.textBase + 4u * t.pc)
 #define FAULT(kind, addr)                                                      \
   do {                                                                         \
@@ -202,47 +194,8 @@ StepResult step(ThreadState &t, const ExecContext &ctx, bool resolveSync) {
       FAULT(FaultKind::BadGlobalRegister, (n));                                \
     return StepResult::SemRelease;                                             \
   } while (0)
-#define LOAD_LOCAL(T, addr)                                                    \
-  ({                                                                           \
-    uint32_t a_ = (addr);                                                      \
-    if (a_ - LocalStoreBase > localLimit - sizeof(T) ||                        \
-        (a_ & (sizeof(T) - 1)))                                                \
-      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);            \
-    T v_;                                                                      \
-    std::memcpy(&v_, L + a_, sizeof(T));                                       \
-    v_;                                                                        \
-  })
-#define STORE_LOCAL(T, addr, value)                                            \
-  do {                                                                         \
-    uint32_t a_ = (addr);                                                      \
-    if (a_ - LocalStoreBase > localLimit - sizeof(T) ||                        \
-        (a_ & (sizeof(T) - 1)))                                                \
-      FAULT(localFaultKind(a_, sizeof(T), ctx.localStoreSize), a_);            \
-    T v_ = (value);                                                            \
-    std::memcpy(L + a_, &v_, sizeof(T));                                       \
-  } while (0)
-#define LOAD_GLOBAL(addr)                                                      \
-  ({                                                                           \
-    uint32_t a_ = (addr);                                                      \
-    if (a_ >= ctx.globalWords)                                                 \
-      FAULT(FaultKind::GlobalOutOfRange, a_);                                  \
-    std::atomic_ref<uint32_t>(G[a_]).load(std::memory_order_relaxed);          \
-  })
-#define STORE_GLOBAL(addr, value)                                              \
-  do {                                                                         \
-    uint32_t a_ = (addr);                                                      \
-    if (a_ >= ctx.globalWords)                                                 \
-      FAULT(FaultKind::GlobalOutOfRange, a_);                                  \
-    std::atomic_ref<uint32_t>(G[a_]).store((value),                            \
-                                           std::memory_order_relaxed);         \
-  } while (0)
-#define THREAD_ID (t.id)
-#define CORE_ID (t.core)
-#define L2_ID (t.l2)
-#define RAND() randomFloatBits(t.randState)
 #define CLOCK() static_cast<uint32_t>(t.executed - 1)
-#define PRINT_INT(v) (t.output += formatPrintInt(static_cast<int32_t>(v)))
-#define PRINT_FLOAT(v) (t.output += formatPrintFloat(asFloat(v)))
+#include "SemanticsBindings.inc"
 #define PRINT(fmt, args)                                                       \
   do {                                                                         \
     if (!executePrint(t, ctx, (fmt), (args)))                                  \
