@@ -61,10 +61,27 @@ inline Vector triangleNormal(int triangle) {
 
 inline Point SceneHit::point() const { return trianglePoint(triangle, u, v); }
 
-class Bvh {
+// The box and triangle tests a traversal uses: these robust ones, or
+// textbook::Formulas (trax/rt/textbook.hpp) for comparison.
+struct RobustFormulas {
+  using BoxRay = rt::BoxRay;
+  using TriangleRay = rt::TriangleRay;
+  static constexpr float cullScale = bvhCullScale;
+  template <class... Args> static bool box(Args &&...args) {
+    return rt::intersectBox(static_cast<Args &&>(args)...);
+  }
+  template <class... Args> static bool triangle(Args &&...args) {
+    return rt::intersectTrianglePermuted(static_cast<Args &&>(args)...);
+  }
+};
+
+template <class Formulas> class BasicBvh {
+  using BoxRay = typename Formulas::BoxRay;
+  using TriangleRay = typename Formulas::TriangleRay;
+
 public:
   // The tree whose root node is at `rootAddress` (GetBVH()).
-  explicit Bvh(int rootAddress) : root_(rootAddress) {}
+  explicit BasicBvh(int rootAddress) : root_(rootAddress) {}
 
   // The closest triangle with t in (tMin, tMax).
   SceneHit closestHit(const Ray &ray, float tMin, float tMax) const {
@@ -96,7 +113,7 @@ private:
     int a = nodeAddress(index);
     Point lo(loadf(a, 0), loadf(a, 1), loadf(a, 2));
     Point hi(loadf(a, 3), loadf(a, 4), loadf(a, 5));
-    return intersectBox(ray, lo, hi, tMin, tMax, tEnter);
+    return Formulas::box(ray, lo, hi, tMin, tMax, tEnter);
   }
 
   // Tests a leaf's triangles; true when one was hit (hit.t shrinks to it).
@@ -108,11 +125,11 @@ private:
       int tri = first + triangleWords * i;
       TriangleHit h;
       // Load each corner's coordinates in the ray's axis order.
-      if (intersectTrianglePermuted(
-              ray, loadf(tri, ray.kx), loadf(tri, ray.ky), loadf(tri, ray.kz),
-              loadf(tri, 3 + ray.kx), loadf(tri, 3 + ray.ky),
-              loadf(tri, 3 + ray.kz), loadf(tri, 6 + ray.kx),
-              loadf(tri, 6 + ray.ky), loadf(tri, 6 + ray.kz), tMin, hit.t, h)) {
+      if (Formulas::triangle(ray, loadf(tri, ray.kx), loadf(tri, ray.ky),
+                             loadf(tri, ray.kz), loadf(tri, 3 + ray.kx),
+                             loadf(tri, 3 + ray.ky), loadf(tri, 3 + ray.kz),
+                             loadf(tri, 6 + ray.kx), loadf(tri, 6 + ray.ky),
+                             loadf(tri, 6 + ray.kz), tMin, hit.t, h)) {
         hit.triangle = tri;
         hit.t = h.t;
         hit.u = h.u;
@@ -130,7 +147,7 @@ private:
     BoxRay boxRay(ray);
     TriangleRay triangleRay(ray);
     float tEnter;
-    if (!box(boxRay, 0, tMin, hit.t * bvhCullScale, tEnter))
+    if (!box(boxRay, 0, tMin, hit.t * Formulas::cullScale, tEnter))
       return false;
     int stackNode[bvhStackSize];
     float stackEnter[bvhStackSize];
@@ -142,7 +159,7 @@ private:
       int count = loadi(a, 6), first = loadi(a, 7);
       if (count < 0) { // interior: children first, first + 1
         float tLeft, tRight;
-        float tCull = hit.t * bvhCullScale;
+        float tCull = hit.t * Formulas::cullScale;
         bool left = box(boxRay, first, tMin, tCull, tLeft);
         bool right = box(boxRay, first + 1, tMin, tCull, tRight);
         if (left && right) {
@@ -169,7 +186,7 @@ private:
         if (top == 0)
           return any;
         --top;
-        if (stackEnter[top] <= hit.t * bvhCullScale)
+        if (stackEnter[top] <= hit.t * Formulas::cullScale)
           break;
       }
       node = stackNode[top];
@@ -178,5 +195,7 @@ private:
 
   int root_;
 };
+
+using Bvh = BasicBvh<RobustFormulas>;
 
 } // namespace trax::rt
