@@ -1,8 +1,7 @@
 #include "trax/debuginfo/SourceMap.h"
+#include "SourceMapImpl.h"
 
 #include "llvm/DebugInfo/DIContext.h"
-#include "llvm/DebugInfo/DWARF/DWARFContext.h"
-#include "llvm/Object/ObjectFile.h"
 #include "llvm/Support/Error.h"
 #include "llvm/Support/MemoryBuffer.h"
 
@@ -18,11 +17,6 @@
 #include <unistd.h>
 
 namespace trax::debuginfo {
-
-struct SourceMap::Impl {
-  std::unique_ptr<llvm::object::ObjectFile> object;
-  std::unique_ptr<llvm::DWARFContext> dwarf;
-};
 
 SourceMap::SourceMap(SourceMap &&) noexcept = default;
 SourceMap &SourceMap::operator=(SourceMap &&) noexcept = default;
@@ -102,6 +96,18 @@ std::vector<SourceFrame> SourceMap::frames(uint32_t pc) const {
     frame.line = f.Line;
     frame.column = f.Column;
     out.push_back(std::move(frame));
+  }
+  // The same chain with absolute paths, for readers of the source (the profiler's listing).
+  spec.FLIKind = llvm::DILineInfoSpecifier::FileLineInfoKind::AbsoluteFilePath;
+  llvm::DIInliningInfo absolute = impl_->dwarf->getInliningInfoForAddress(
+      {pc, llvm::object::SectionedAddress::UndefSection}, spec);
+  for (uint32_t k = 0, o = 0; k < absolute.getNumberOfFrames() && o < out.size(); ++k) {
+    const llvm::DILineInfo &f = absolute.getFrame(k);
+    if (f.Line == 0 && f.FileName == llvm::DILineInfo::BadString)
+      continue;
+    if (f.FileName != llvm::DILineInfo::BadString)
+      out[o].path = f.FileName;
+    ++o;
   }
   return out;
 }

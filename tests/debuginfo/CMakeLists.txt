@@ -1,5 +1,5 @@
 # trax_debuginfo: DWARF source locations and the fault-report text built from them.
-add_executable(trax-debuginfo-tests SourceMapTest.cpp FaultLocationTest.cpp)
+add_executable(trax-debuginfo-tests SourceMapTest.cpp FaultLocationTest.cpp SourceLookupsTest.cpp)
 target_link_libraries(trax-debuginfo-tests PRIVATE trax_debuginfo GTest::gtest_main)
 target_compile_definitions(trax-debuginfo-tests PRIVATE
   TRAX_FUZZ_CORPUS="${CMAKE_SOURCE_DIR}/fuzz/corpus"

@@ -17,6 +17,13 @@ struct SourceFrame {
   std::string function; // short name; empty when DWARF has none
   std::string file;     // relative to the compilation directory when under it
   uint32_t line = 0, column = 0;
+  std::string path; // the file's absolute path (to read the source); empty when unknown
+};
+
+// An ELF function symbol (STT_FUNC): what a program without DWARF can still be profiled by.
+struct FunctionSymbol {
+  std::string name; // demangled
+  uint32_t address = 0, size = 0;
 };
 
 class SourceMap {
@@ -32,6 +39,16 @@ public:
   // In-process lookups, for executables this toolchain just wrote (the profiler): the frames
   // for byte address `pc`, innermost first, or none.
   std::vector<SourceFrame> frames(uint32_t pc) const;
+  // The ELF function symbol whose [address, address + size) holds `pc` (the nearest one
+  // below when sizes are 0), or null. Needs no DWARF (SourceLookups.cpp).
+  const FunctionSymbol *symbolAt(uint32_t pc) const;
+  // Every address that the line table gives as the start of a statement of `file`:`line`,
+  // inlined copies included, ascending. `file` matches a table path equal to it or ending
+  // in "/" + file. Empty without DWARF.
+  std::vector<uint32_t> addresses(const std::string &file, uint32_t line) const;
+  // True when the program has a usable line table (frames() can find something).
+  bool hasDebugInfo() const;
+
   // "deref at fault.cpp:2:45, inlined into trax_main at fault.cpp:5:10", or "".
   std::string describe(uint32_t pc) const;
 
@@ -52,6 +69,8 @@ private:
   mutable std::unique_ptr<Impl> impl_;
   mutable bool parsed_ = false;
   mutable std::string problem_;
+  mutable std::vector<FunctionSymbol> symbols_;
+  mutable bool symbolsRead_ = false;
 };
 
 } // namespace trax::debuginfo
