@@ -8,7 +8,7 @@ if(NOT TARGET trax_scene)
   return()
 endif()
 add_executable(trax_stress_tests TextbookTest.cpp SphereStressTest.cpp
-  WatertightStressTest.cpp AcneStressTest.cpp
+  WatertightStressTest.cpp AcneStressTest.cpp NonFiniteStressTest.cpp
   ${CMAKE_SOURCE_DIR}/tests/rt/HostMemoryForTests.cpp)
 target_include_directories(trax_stress_tests PRIVATE
   ${CMAKE_SOURCE_DIR}/runtime/include)
