@@ -54,6 +54,16 @@ enum class Stall : uint8_t {
   Fetch,
   Sync
 };
+// A stall's public cause (PcProfile.h) is its value minus one.
+static_assert(unsigned(Stall::Dependence) - 1 ==
+                  unsigned(StallCause::Dependence) &&
+              unsigned(Stall::Memory) - 1 == unsigned(StallCause::Memory) &&
+              unsigned(Stall::BankConflict) - 1 ==
+                  unsigned(StallCause::BankConflict) &&
+              unsigned(Stall::Unit) - 1 == unsigned(StallCause::Unit) &&
+              unsigned(Stall::Fetch) - 1 == unsigned(StallCause::Fetch) &&
+              unsigned(Stall::Sync) - 1 == unsigned(StallCause::Sync) &&
+              unsigned(Stall::Sync) == NumStallCauses);
 
 struct Tp {
   ThreadState *t = nullptr;
@@ -119,6 +129,8 @@ struct Tm {
   uint64_t occupied = 0, far = 0, farMin = ~0ull;
   uint64_t nextWake = 0;
   TmStats stats;
+  std::vector<PcCounters>
+      profile; // per .text word, when a PcProfile is attached
   CacheTags l1;
   std::vector<uint32_t> l1BankLine; // line + 1 read by each bank this cycle
   std::vector<uint8_t> fetchUsed;   // per icache bank, this cycle
@@ -194,11 +206,17 @@ struct TimingMachine::Impl {
 
   TimingResult run(const sim::OutputSink &sink, const TimingOptions &options);
 
-  void runTm(Tm &tm, uint64_t start, uint64_t end);
+  // Profiled: the copy that feeds the PcProfile and the observer (when off,
+  // the accounting is compiled out).
+  template <bool Profiled> void runTm(Tm &tm, uint64_t start, uint64_t end);
   // Both return what the TP's issue filled for this cycle.
+  template <bool Profiled>
   inline Filled attempt(Tm &tm, uint32_t p, uint64_t now);
+  template <bool Profiled>
   inline Filled visit(Tm &tm, uint32_t p, uint64_t now);
-  void charge(Tp &tp, uint64_t now, TmStats &s);
+  // Ends tp's stall at `now`; `row` (may be null) is the profile entry of the
+  // instruction it was waiting to issue.
+  void charge(Tp &tp, uint64_t now, TmStats &s, PcCounters *row);
   void resolveMemory(uint64_t epochEnd);
   void resolveSync(std::optional<sim::FaultReport> &fault);
   void finishThread(Tm &tm, uint32_t p, uint64_t cycle);
@@ -236,6 +254,7 @@ struct TimingMachine::Impl {
       unitCount_{}; // pooled units per TM; unlimited for the others
   std::vector<MemRequest> memoryBatch_; // the serial phase's buffers, reused
   std::vector<SyncRequest> syncBatch_;
+  sim::InstructionObserver *observer_ = nullptr; // for this run, may be null
 };
 
 TimingMachine::Impl::Impl(const sim::Program &program,
@@ -323,8 +342,13 @@ TimingMachine::Impl::Impl(const sim::Program &program,
   semaphores_.resize(chip.numGlobals);
 }
 
-inline void TimingMachine::Impl::charge(Tp &tp, uint64_t now, TmStats &s) {
+inline void TimingMachine::Impl::charge(Tp &tp, uint64_t now, TmStats &s,
+                                        PcCounters *row) {
   const uint64_t cycles = now - tp.stallSince;
+  if (tp.stall == Stall::None)
+    return;
+  if (row)
+    row->stalls[static_cast<unsigned>(tp.stall) - 1] += cycles;
   switch (tp.stall) {
   case Stall::None:
     return;
@@ -362,6 +386,7 @@ void TimingMachine::Impl::finishThread(Tm &tm, uint32_t p, uint64_t cycle) {
 // One issue attempt of TP p in cycle `now`: the in-order, single-issue
 // pipeline's checks in order (operands, functional unit, instruction fetch, L1
 // bank), then execution.
+template <bool Profiled>
 inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   Tp &tp = tm.tps[p];
   uint64_t &wake = tm.wake[p];
@@ -385,7 +410,11 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     wake = now + 1;
     return filled;
   }
-  charge(tp, now, s);
+  PcCounters *row = nullptr;
+  if constexpr (Profiled)
+    if (!tm.profile.empty())
+      row = &tm.profile[pc];
+  charge(tp, now, s, row);
 
   // Scoreboard: every source, and the destination (no two writes of a register
   // in flight).
@@ -444,6 +473,12 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   const StepResult r = sim::step(t, ctx_, false);
   tp.pc = t.pc;
   ++s.issued;
+  if constexpr (Profiled) {
+    if (row)
+      ++row->issued;
+    if (observer_)
+      observer_->executed(tm.index, t, pc, now);
+  }
   if (d.op < isa::NumOps) {
     ++s.byOp[d.op];
     ++s.unitIssues[ti.unit];
@@ -557,6 +592,7 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
 // is still taken keeps waiting, decided from its compact wait record without
 // touching its state; else a full issue attempt. Keeps the wait record and the
 // TM's per-unit waiter masks up to date.
+template <bool Profiled>
 inline Filled TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
   WaitFor &w = tm.waiting[p];
   if ((w.kind == WaitFor::Unit && tm.unitUsed[w.unit] >= unitCount_[w.unit]) ||
@@ -565,7 +601,7 @@ inline Filled TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
     fileWake(tm, p);
     return {};
   }
-  const Filled filled = attempt(tm, p, now);
+  const Filled filled = attempt<Profiled>(tm, p, now);
   fileWake(tm, p);
   const Tp &tp = tm.tps[p];
   const uint64_t bit = p < 64 ? 1ull << p : 0;
@@ -590,6 +626,7 @@ inline Filled TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
 }
 
 // Simulates cycles [start, end) of one TM. Only this TM's state is touched.
+template <bool Profiled>
 void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
   const uint32_t n = static_cast<uint32_t>(tm.tps.size());
   uint64_t now = std::max(start, tm.nextWake);
@@ -617,7 +654,7 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
           const uint32_t p =
               static_cast<uint32_t>(__builtin_ctzll(pending[half]));
           pending[half] &= pending[half] - 1;
-          const Filled filled = visit(tm, p, now);
+          const Filled filled = visit<Profiled>(tm, p, now);
           uint64_t drop = 0;
           if (filled.unit != NoUnit)
             drop |= tm.unitWaiters[filled.unit];
@@ -641,7 +678,7 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
       uint32_t p = first;
       for (uint32_t k = 0; k < n; ++k, p = p + 1 == n ? 0 : p + 1) {
         if (tm.wake[p] <= now)
-          visit(tm, p, now);
+          visit<Profiled>(tm, p, now);
         next = std::min(next, tm.wake[p]);
       }
     }
@@ -912,8 +949,19 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink,
   EpochPool pool(workers);
   std::vector<uint32_t> active;
   uint64_t epochStart = 0, epochEnd = 0, epochs = 0;
+  observer_ = options.observer;
+  const bool profiled = options.profile || options.observer;
+  if (options.profile)
+    for (Tm &tm : tms_)
+      tm.profile.assign(insns_.size(), PcCounters{});
+  if (observer_)
+    observer_->begin(static_cast<unsigned>(tms_.size()),
+                     static_cast<uint32_t>(threads_.size()));
   const std::function<void(uint32_t)> runActive = [&](uint32_t k) {
-    runTm(tms_[active[k]], epochStart, epochEnd);
+    if (profiled)
+      runTm<true>(tms_[active[k]], epochStart, epochEnd);
+    else
+      runTm<false>(tms_[active[k]], epochStart, epochEnd);
   };
   auto lastProgress = startTime;
   bool stopped = false;
@@ -1009,11 +1057,27 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink,
       const uint64_t end =
           tp.done ? std::min(cycles, tp.doneCycle + 1) : cycles;
       if (tp.stall != Stall::None && tp.stallSince <= end)
-        charge(tp, end, tm.stats);
+        charge(tp, end, tm.stats,
+               tm.profile.empty() || tp.pc >= tm.profile.size()
+                   ? nullptr
+                   : &tm.profile[tp.pc]);
       tp.stall = Stall::None;
       if (tp.done)
         tm.stats.haltedCycles += cycles - end;
     }
+
+  if (options.profile) {
+    PcProfile &merged = *options.profile;
+    merged.pcs.assign(insns_.size(), PcCounters{});
+    merged.cycles = cycles;
+    for (Tm &tm : tms_) {
+      for (size_t k = 0; k < tm.profile.size(); ++k)
+        merged.pcs[k] += tm.profile[k];
+      tm.profile.clear();
+      tm.profile.shrink_to_fit();
+    }
+  }
+  observer_ = nullptr;
 
   TimingStats &s = result.stats;
   s.cycles = cycles;

@@ -42,7 +42,7 @@ inline TimingConfig config(const std::string &lines = "") {
 inline Run run(const sim::ProgramBuilder &b,
                const sim::ChipConfig &chipConfig = chip(),
                const TimingConfig &timing = config(), uint32_t width = 4,
-               uint32_t height = 4) {
+               uint32_t height = 4, const TimingOptions &options = {}) {
   Run r;
   sim::Program p = b.program("test.elf");
   MemoryImage image;
@@ -50,7 +50,8 @@ inline Run run(const sim::ProgramBuilder &b,
   sim::finishImage(image, chipConfig.globalWords);
   r.frameBuffer = image.slot(TRAX_START_FB);
   r.machine = std::make_unique<TimingMachine>(p, chipConfig, timing, image);
-  r.result = r.machine->run([&](std::string_view s) { r.output += s; });
+  r.result =
+      r.machine->run([&](std::string_view s) { r.output += s; }, options);
   return r;
 }
 

@@ -67,6 +67,8 @@ int runTimingMode(const sim::Program &program, const sim::ChipConfig &chip,
   TimingMachine machine(program, chip, config, image);
   TimingOptions run;
   run.stopCycle = o.stopCycle;
+  run.profile = files.profile;
+  run.observer = files.observer;
   const bool showProgress =
       o.progress == "on" ||
       (o.progress == "auto" && !files.quiet && isatty(STDERR_FILENO));

@@ -4,7 +4,9 @@
 #pragma once
 
 #include "trax/MemoryImage.h"
+#include "trax/sim/InstructionObserver.h"
 #include "trax/sim/Machine.h"
+#include "trax/timing/PcProfile.h"
 #include "trax/timing/TimingConfig.h"
 
 #include <CLI/CLI.hpp>
@@ -44,6 +46,9 @@ struct TimingRunFiles {
   // Called with the frame buffer's words after a successful run.
   std::function<void(const std::vector<uint32_t> &frameBuffer)> writeImage;
   uint32_t frameBufferWords = 0;
+  // Optional hooks of the profiler (TimingOptions::profile and ::observer).
+  PcProfile *profile = nullptr;
+  sim::InstructionObserver *observer = nullptr;
 };
 
 // Runs the program on the cycle-level model; returns trax-sim's exit status (0,

@@ -7,8 +7,10 @@
 #pragma once
 
 #include "trax/MemoryImage.h"
+#include "trax/sim/InstructionObserver.h"
 #include "trax/sim/Machine.h"
 #include "trax/sim/Thread.h"
+#include "trax/timing/PcProfile.h"
 #include "trax/timing/TimingConfig.h"
 #include "trax/timing/TimingStats.h"
 
@@ -24,6 +26,11 @@ struct TimingOptions {
   // Called from the simulating thread now and then with the cycle and
   // instructions so far.
   std::function<void(uint64_t cycle, uint64_t instructions)> progress;
+  // Optional per-instruction accounting (PcProfile.h), filled by run().
+  PcProfile *profile = nullptr;
+  // Optional: told about every issue, with lane = the TM's index (begin() gets
+  // the TM count) and cycle = the issue cycle; calls for one TM never overlap.
+  sim::InstructionObserver *observer = nullptr;
 };
 
 struct TimingResult {
