@@ -478,7 +478,8 @@ void printAndRecord(const Histogram &h) {
   if (const char *csv = std::getenv("TRAX_ULP_HISTOGRAM_CSV")) {
     std::ofstream out(csv, std::ios::app);
     for (int k = 0; k < buckets; ++k)
-      out << h.name << ',' << bucketNames[k] << ',' << h.counts[k] << '\n';
+      out << '"' << h.name << "\"," << bucketNames[k] << ',' << h.counts[k]
+          << '\n';
   }
 }
 
