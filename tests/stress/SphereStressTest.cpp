@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <random>
 #include <vector>
 
@@ -135,6 +136,7 @@ TEST(SphereStress, RadiiAndDistancesAgainstExact) {
   std::mt19937 rng(17);
   std::uniform_real_distribution<float> u01(0.0f, 1.0f);
   Tally robustAll, textbookAll;
+  std::map<int, std::pair<Tally, Tally>> byRatio; // log10(distance / radius)
   std::printf("%9s %9s | robust: decidable wrong-hit/miss wrong-t | textbook: "
               "decidable wrong-hit/miss wrong-t\n",
               "radius", "distance");
@@ -179,8 +181,20 @@ TEST(SphereStress, RadiiAndDistancesAgainstExact) {
                   tb.wrongHitMiss, tb.wrongT);
       robustAll.add(r);
       textbookAll.add(tb);
+      auto &group =
+          byRatio[static_cast<int>(std::lround(std::log10(distance / radius)))];
+      group.first.add(r);
+      group.second.add(tb);
     }
   }
+  std::printf("distance/radius | rays decidable | robust wrong hit/miss, "
+              "wrong t | textbook wrong hit/miss, wrong t of hits\n");
+  for (const auto &[ratio, group] : byRatio)
+    std::printf("1e%-3d | %7ld %7ld | %5ld %5ld | %6ld %6ld of %6ld\n", ratio,
+                group.first.rays, group.first.decidable,
+                group.first.wrongHitMiss, group.first.wrongT,
+                group.second.wrongHitMiss, group.second.wrongT,
+                group.second.hitsChecked);
   std::printf("all: %ld rays; robust: %ld decidable, %ld wrong hit/miss, %ld "
               "hits, %ld wrong t (worst %.3f of the band); textbook: %ld wrong "
               "hit/miss, %ld wrong t of %ld hits\n",
