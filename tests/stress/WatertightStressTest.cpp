@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <limits>
 #include <random>
@@ -112,6 +113,33 @@ TEST(WatertightStress, AxisAlignedTessellatedCube) {
   report("axis-aligned cube", l);
   EXPECT_EQ(l.robust, 0);
   EXPECT_GT(l.textbook, 0);
+}
+
+// The icosphere at every scale and translation of the acne test: the
+// watertight edge tests do not depend on the scene's scale.
+TEST(WatertightStress, IcosphereAtEveryScale) {
+  Leaks all;
+  std::printf("scale translation | rays | leaks: robust textbook\n");
+  unsigned seed = 100;
+  for (double scale : {1e-3, 1e-1, 1e1, 1e3, 1e5})
+    for (double translation : {0.0, 1e1, 1e3, 1e5}) {
+      if (translation > 1000 * scale)
+        continue;
+      std::array<double, 3> offset = {0.6 * translation, -0.48 * translation,
+                                      0.64 * translation};
+      auto mesh = stress::placed(stress::icosphere(4), scale, offset, true);
+      Leaks l = shoot(
+          mesh, Point(float(offset[0]), float(offset[1]), float(offset[2])),
+          float(0.99 * scale), stress::scaled(25000), false, seed++);
+      std::printf("%8.0e %8.0e | %6ld | %6ld %6ld\n", scale, translation,
+                  l.rays, l.robust, l.textbook);
+      EXPECT_EQ(l.robust, 0)
+          << "scale " << scale << " translation " << translation;
+      all.rays += l.rays, all.robust += l.robust, all.textbook += l.textbook;
+    }
+  report("icosphere at every scale", all);
+  EXPECT_EQ(all.robust, 0);
+  EXPECT_GT(all.textbook, 0);
 }
 
 } // namespace
