@@ -51,9 +51,10 @@ std::string threadRanges(const std::vector<uint32_t> &ids, size_t maxRanges) {
 }
 
 std::string faultLocationText(const sim::FaultReport &fault, const SourceMap &map) {
-  // A deadlock's threads, one group per (state, pc), in order of state then address.
+  // A deadlock's (or a cycle limit's) threads, one group per (state, pc), in order of state
+  // then address.
   std::map<std::pair<sim::ThreadStatus, uint32_t>, std::vector<uint32_t>> groups;
-  if (fault.kind == sim::FaultKind::Deadlock)
+  if (!fault.threadPlaces.empty())
     for (const sim::ThreadPlace &p : fault.threadPlaces)
       groups[{p.status, p.pc}].push_back(p.thread);
   std::vector<uint32_t> pcs{fault.pc};

@@ -38,6 +38,8 @@ const char *faultKindName(FaultKind kind) {
     return "deadlock";
   case FaultKind::InstructionLimit:
     return "instruction limit reached (--max-instructions)";
+  case FaultKind::CycleLimit:
+    return "cycle limit reached (--max-cycles)";
   }
   return "fault";
 }

@@ -25,6 +25,7 @@ enum class FaultKind : uint8_t {
   PrintError,
   Deadlock,
   InstructionLimit,
+  CycleLimit, // the cycle-level model's --max-cycles
 };
 const char *faultKindName(FaultKind kind);
 
