@@ -10,6 +10,8 @@
 #include "llvm/CodeGen/MachineRegisterInfo.h"
 #include "llvm/CodeGen/RegisterScavenging.h"
 #include "llvm/CodeGen/TargetRegisterInfo.h"
+#include "llvm/MC/MCContext.h"
+#include "llvm/MC/MCDwarf.h"
 #include "llvm/Target/TargetMachine.h"
 #include "llvm/Target/TargetOptions.h"
 
@@ -63,6 +65,32 @@ void TRaXFrameLowering::emitPrologue(MachineFunction &MF,
 
   TII.adjustReg(MBB, MBBI, DL, TRaX::R2, TRaX::R2, -int64_t(StackSize),
                 MachineInstr::FrameSetup);
+
+  // Call-frame information for debuggers (.debug_frame with -g): the CFA is the incoming
+  // sp, and each callee-saved register (ra included) is saved at its slot below it. Only for
+  // functions with debug information: CFI instructions are scheduling boundaries, and code
+  // without -g must stay as it was.
+  if (MF.getFunction().getSubprogram()) {
+    const MCRegisterInfo *MRI = MF.getContext().getRegisterInfo();
+    auto emitCFI = [&](const MCCFIInstruction &Inst) {
+      unsigned Index = MF.addFrameInst(Inst);
+      BuildMI(MBB, MBBI, DL, TII.get(TargetOpcode::CFI_INSTRUCTION))
+          .addCFIIndex(Index)
+          .setMIFlag(MachineInstr::FrameSetup);
+    };
+    if (StackSize)
+      emitCFI(MCCFIInstruction::cfiDefCfaOffset(nullptr, int64_t(StackSize)));
+    MachineBasicBlock::iterator AfterSaves = MBBI;
+    std::advance(AfterSaves, MFI.getCalleeSavedInfo().size());
+    for (const CalleeSavedInfo &I : MFI.getCalleeSavedInfo()) {
+      unsigned Reg = MRI->getDwarfRegNum(I.getReg(), true);
+      unsigned Index = MF.addFrameInst(MCCFIInstruction::createOffset(
+          nullptr, Reg, MFI.getObjectOffset(I.getFrameIdx())));
+      BuildMI(MBB, AfterSaves, DL, TII.get(TargetOpcode::CFI_INSTRUCTION))
+          .addCFIIndex(Index)
+          .setMIFlag(MachineInstr::FrameSetup);
+    }
+  }
 
   if (hasFP(MF)) {
     // fp = incoming sp, after the callee-saved stores (which save the caller's fp).

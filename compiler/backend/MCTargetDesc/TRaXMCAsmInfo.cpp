@@ -16,5 +16,7 @@ TRaXMCAsmInfo::TRaXMCAsmInfo(const Triple &TT) {
   SupportsDebugInformation = true;
   MinInstAlignment = 4;
   ExceptionsType = ExceptionHandling::None;
+  // No exceptions, but CFI for debuggers: with -g the prologue's CFI goes to .debug_frame.
+  UsesCFIWithoutEH = true;
   UsesELFSectionDirectiveForBSS = true;
 }
