@@ -351,7 +351,9 @@ std::optional<FaultReport> Machine::resolveRound() {
   return std::nullopt;
 }
 
-RunResult Machine::run(const OutputSink &sink) {
+RunResult Machine::run(const OutputSink &sink) { return run(sink, nullptr); }
+
+RunResult Machine::run(const OutputSink &sink, RoundHook *hook) {
   auto start = std::chrono::steady_clock::now();
   RunResult result;
   const uint32_t n = numThreads();
@@ -366,10 +368,12 @@ RunResult Machine::run(const OutputSink &sink) {
   std::atomic<uint32_t> next{0};
   bool stop = false;
 
-  auto runThread = [&](ThreadState &t, DecodedInsn *cnt) {
+  auto runThread = [&](ThreadState &t, DecodedInsn *cnt, RoundHook *runner) {
     uint64_t budget =
         std::min(config_.quantum, config_.maxInstructions - t.executed);
-    StepResult r = budget ? runSlice(t, ctx_, budget, cnt) : StepResult::Next;
+    StepResult r = !budget ? StepResult::Next
+                   : runner ? runner->runHeld(t, budget, cnt)
+                            : runSlice(t, ctx_, budget, cnt);
     switch (r) {
     case StepResult::Next:
       if (t.executed >= config_.maxInstructions) {
@@ -397,7 +401,7 @@ RunResult Machine::run(const OutputSink &sink) {
       uint32_t k = next.fetch_add(1, std::memory_order_relaxed);
       if (k >= runnable.size())
         break;
-      runThread(threads_[runnable[k]], cnt);
+      runThread(threads_[runnable[k]], cnt, nullptr);
     }
   };
 
@@ -416,17 +420,30 @@ RunResult Machine::run(const OutputSink &sink) {
     });
 
   for (;;) {
+    const uint32_t held = hook ? hook->heldThread() : n;
     runnable.clear();
     for (const ThreadState &t : threads_)
-      if (t.status == ThreadStatus::Runnable)
+      if (t.status == ThreadStatus::Runnable && t.id != held)
         runnable.push_back(t.id);
-    if (runnable.empty())
+    const bool heldRuns = held < n && threads_[held].status == ThreadStatus::Runnable;
+    if (runnable.empty() && !heldRuns)
       break; // every thread halted (resolveRound reports deadlocks)
     ++result.stats.rounds;
     next.store(0, std::memory_order_relaxed);
     roundStart.arrive_and_wait();
     work(0);
     roundEnd.arrive_and_wait();
+    if (heldRuns)
+      runThread(threads_[held], codes[0].data(), hook);
+    if (hook && hook->stopRequested()) {
+      for (ThreadState &t : threads_)
+        if (!t.output.empty()) {
+          sink(t.output);
+          t.output.clear();
+        }
+      result.stopped = true;
+      break;
+    }
     for (ThreadState &t : threads_)
       if (!t.output.empty()) {
         sink(t.output);

@@ -70,6 +70,22 @@ struct RunStats {
 struct RunResult {
   std::optional<FaultReport> fault;
   RunStats stats;
+  bool stopped = false; // a RoundHook asked to stop (debugger quit)
+};
+
+// Lets a debugger run one thread itself (simulator/debugger, docs/debugger.md). Every round,
+// the parallel part runs the other threads' slices; then, on the calling thread, the hook runs
+// the held thread's slice (if it is runnable); then the round's serial part follows as usual.
+class RoundHook {
+public:
+  virtual ~RoundHook() = default;
+  // The thread the hook runs; asked at the start of every round.
+  virtual uint32_t heldThread() = 0;
+  // Runs `t` like runSlice (at most `budget` instructions, counting each executed record in
+  // counts[pc].count). Not called when the held thread is not runnable.
+  virtual StepResult runHeld(ThreadState &t, uint64_t budget, DecodedInsn *counts) = 0;
+  // Called after every round's parallel part (and runHeld); true stops the run.
+  virtual bool stopRequested() = 0;
 };
 
 using OutputSink = std::function<void(std::string_view)>;
@@ -86,6 +102,8 @@ public:
   // Runs until every thread halts or one faults. Program output goes to `sink`
   // in thread-id order at the end of every round.
   RunResult run(const OutputSink &sink);
+  // The same with one thread run by `hook` (a debugger); `hook` may be null.
+  RunResult run(const OutputSink &sink, RoundHook *hook);
 
   uint32_t readGlobal(uint32_t address) const;
   uint64_t globalWords() const { return config_.globalWords; }
