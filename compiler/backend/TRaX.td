@@ -16,7 +16,10 @@ def FeatureFMA : SubtargetFeature<"fma", "HasFMA", "true",
 def FeatureApprox : SubtargetFeature<"approx", "HasApprox", "true",
     "Select the approximate frcpa/frsqrta/fdiva for afn/arcp fast-math">;
 
-def HasFma : Predicate<"Subtarget->hasFMA()">;
+// Also an assembler predicate: trax-as rejects fmadd & co. unless -mattr=+fma, like the
+// code generator (every instruction with a `feature` in docs/isa.csv gets Has<Feature>).
+def HasFma : Predicate<"Subtarget->hasFMA()">,
+             AssemblerPredicate<(all_of FeatureFMA), "fma">;
 def HasApprox : Predicate<"Subtarget->hasApprox()">;
 def NoApprox : Predicate<"!Subtarget->hasApprox()">;
 
@@ -35,8 +38,15 @@ def TRaXAsmWriter : AsmWriter {
   int PassSubtarget = 1;
 }
 
+// The parser matches register names itself (both r<n> and software names); the
+// generated header is used only for the feature bits of AssemblerPredicates.
+def TRaXAsmParser : AsmParser {
+  let ShouldEmitMatchRegisterName = 0;
+}
+
 def TRaX : Target {
   let InstructionSet = TRaXInstrInfo;
+  let AssemblyParsers = [TRaXAsmParser];
   let AssemblyWriters = [TRaXAsmWriter];
   let AllowRegisterRenaming = 1;
 }

@@ -211,6 +211,7 @@ struct TRaXOperand : public MCParsedAsmOperand {
 
 } // namespace
 
+#define GET_REGISTER_MATCHER // the feature bits of the AssemblerPredicates
 #define GET_SUBTARGET_FEATURE_NAME
 #define GET_MATCHER_IMPLEMENTATION
 #define GET_MNEMONIC_SPELL_CHECKER
@@ -506,8 +507,9 @@ bool TRaXAsmParser::MatchAndEmitInstruction(SMLoc IDLoc, unsigned &Opcode,
     return Failed;
 
   MCInst Inst;
-  unsigned Result =
-      MatchInstructionImpl(Operands, Inst, ErrorInfo, MatchingInlineAsm);
+  FeatureBitset MissingFeatures;
+  unsigned Result = MatchInstructionImpl(Operands, Inst, ErrorInfo,
+                                         MissingFeatures, MatchingInlineAsm);
   auto OperandLoc = [&]() {
     if (ErrorInfo != ~0ULL && ErrorInfo < Operands.size())
       return Operands[ErrorInfo]->getStartLoc();
@@ -518,10 +520,15 @@ bool TRaXAsmParser::MatchAndEmitInstruction(SMLoc IDLoc, unsigned &Opcode,
     Inst.setLoc(IDLoc);
     Out.emitInstruction(Inst, getSTI());
     return false;
-  case Match_MissingFeature:
-    // fma is the only optional instruction feature (docs/isa.csv `feature`).
-    return Error(IDLoc, "instruction '" + Name +
-                            "' requires the 'fma' feature (-mattr=+fma)");
+  case Match_MissingFeature: {
+    // Instructions with a `feature` in docs/isa.csv (fmadd & co.: fma).
+    std::string Needed;
+    for (unsigned I = 0, E = MissingFeatures.size(); I != E; ++I)
+      if (MissingFeatures[I])
+        Needed += std::string(Needed.empty() ? "" : ",") + "+" +
+                  getSubtargetFeatureName(I);
+    return Error(IDLoc, "instruction '" + Name + "' requires -mattr=" + Needed);
+  }
   case Match_MnemonicFail: {
     FeatureBitset FBS = ComputeAvailableFeatures(getSTI().getFeatureBits());
     std::string Suggestion = TRaXMnemonicSpellCheck(Name, FBS, 0);

@@ -2,8 +2,8 @@
 # CHECK lines come from scripts/update-checks.py (review them against docs/isa.csv; the
 # table itself is checked bit for bit by isa-table.test).
 # REQUIRES: trax-as, trax-objdump
-# RUN: trax-as --show-encoding %s | FileCheck %s
-# RUN: trax-as %s -o %t.o
+# RUN: trax-as --mattr=+fma --show-encoding %s | FileCheck %s
+# RUN: trax-as --mattr=+fma %s -o %t.o
 # RUN: trax-objdump -d --no-show-raw-insn %t.o | FileCheck %s --check-prefix=DIS
 
 add a0, s1, t2
