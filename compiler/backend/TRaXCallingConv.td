@@ -5,15 +5,22 @@
 //
 //===----------------------------------------------------------------------===//
 
+// A 64-bit value arrives as two i32 halves, the first flagged "split". It takes two
+// consecutive registers or two stack slots, never a7 and a slot (CC_TRaX_Split64, in
+// TRaXISelLowering.cpp); on the stack its first half is 8-aligned.
 def CC_TRaX : CallingConv<[
   CCIfType<[i1, i8, i16], CCPromoteToType<i32>>,
+  CCIfType<[i32], CCIfSplit<CCCustom<"CC_TRaX_Split64">>>,
   CCIfType<[i32, f32], CCAssignToReg<[R4, R5, R6, R7, R8, R9, R10, R11]>>,
+  CCIfType<[i32], CCIfSplit<CCAssignToStack<4, 8>>>,
   CCIfType<[i32, f32], CCAssignToStack<4, 4>>
 ]>;
 
-// Variadic arguments always go on the stack, so va_arg is a pointer walk.
+// Variadic arguments always go on the stack, so va_arg is a pointer walk (64-bit ones
+// 8-aligned, as clang's riscv32 va_arg expects).
 def CC_TRaX_VarArg : CallingConv<[
   CCIfType<[i1, i8, i16], CCPromoteToType<i32>>,
+  CCIfType<[i32], CCIfSplit<CCAssignToStack<4, 8>>>,
   CCIfType<[i32, f32], CCAssignToStack<4, 4>>
 ]>;
 

@@ -20,6 +20,22 @@ using namespace llvm;
 
 #define DEBUG_TYPE "trax-lower"
 
+// The first half of a 64-bit argument when only a7 is left: the value goes on the
+// stack whole (8-aligned), and a7 stays unused so that the second half, and every later
+// argument, follows on the stack in order (docs/isa.md "calling convention").
+static bool CC_TRaX_Split64(unsigned ValNo, MVT ValVT, MVT LocVT,
+                            CCValAssign::LocInfo LocInfo,
+                            ISD::ArgFlagsTy ArgFlags, CCState &State) {
+  static const MCPhysReg ArgRegs[] = {TRaX::R4, TRaX::R5, TRaX::R6, TRaX::R7,
+                                      TRaX::R8, TRaX::R9, TRaX::R10, TRaX::R11};
+  if (State.getFirstUnallocated(ArgRegs) != std::size(ArgRegs) - 1)
+    return false; // two registers, or none, are free: the ordinary rules apply
+  State.AllocateReg(TRaX::R11);
+  unsigned Offset = State.AllocateStack(4, Align(8));
+  State.addLoc(CCValAssign::getMem(ValNo, ValVT, Offset, LocVT, LocInfo));
+  return true;
+}
+
 #include "TRaXGenCallingConv.inc"
 
 TRaXTargetLowering::TRaXTargetLowering(const TargetMachine &TM,
