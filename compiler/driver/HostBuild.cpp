@@ -80,6 +80,9 @@ int buildForHost(const Options &options, const Toolchain &toolchain) {
       "-DTRAX_HOST=1", "-isystem", toolchain.runtimeInclude};
   if (options.debugInfo)
     args.push_back("-g");
+  // Only the host build gets double (the TRaX check above stays float).
+  if (options.reference)
+    args.push_back("-DTRAX_REAL_DOUBLE=1");
   // Flags the host runtime was built with that its programs need too
   // (sanitizers).
   if (auto flags = llvm::MemoryBuffer::getFile(toolchain.hostLibraryDir +

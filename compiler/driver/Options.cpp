@@ -32,8 +32,12 @@ OPTIONS:
                       -Wno-trax-mutable-global, -Wno-trax-by-value
   -mfma               Use the fused multiply-add instructions (ISA feature `fma`; trax-sim --fma)
   -fapprox-special    Allow approximate reciprocal, square-root reciprocal and divide
+  -ffast-math         As in clang (reassociation, no NaN/inf/-0 guarantees, contraction);
+                      approximate instructions still need -fapprox-special
   --host              Build natively for this machine (debugging, reference images): the
                       program takes trax-sim's options (--width, --height, -o, ...)
+  --reference         --host in double precision: trax::real is double (TRAX_REAL_DOUBLE);
+                      the sources are still checked as a float TRaX build
   -v                  Show the steps (sub-commands) trax-cc runs
   --version           Show the version
   --help              Show this help
@@ -110,6 +114,9 @@ std::optional<Options> parseOptions(int argc, const char *const *argv,
       o.debugInfo = false;
     } else if (a == "--host" || a == "-host") {
       o.host = true;
+    } else if (a == "--reference") {
+      o.host = true;
+      o.reference = true;
     } else if (a == "-v") {
       o.verbose = true;
     } else if (a == "-mfma" || a == "-ffma") {
@@ -129,7 +136,7 @@ std::optional<Options> parseOptions(int argc, const char *const *argv,
     } else if (a == "-Wtrax-mutable-global" || a == "-Wtrax-by-value") {
       // on by default
     } else if (startsWith(a, "-W") || a == "-w" || a == "-pedantic" ||
-               a == "-Werror") {
+               a == "-Werror" || a == "-ffast-math" || a == "-fno-fast-math") {
       o.frontEndArgs.emplace_back(a);
     } else if (startsWith(a, "-I") || startsWith(a, "-D") ||
                startsWith(a, "-U")) {

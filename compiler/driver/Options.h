@@ -24,6 +24,9 @@ struct Options {
   int optLevel = 2; // -O0..-O3; -Os/-Oz map to 2
   bool debugInfo = false;
   bool host = false;
+  // --reference: a --host build in double precision (trax::real = double,
+  // TRAX_REAL_DOUBLE), the reference image of docs/accuracy.md.
+  bool reference = false;
   bool verbose = false;
   bool fma =
       false; // -mfma: fused multiply-add instructions (ISA feature `fma`)
