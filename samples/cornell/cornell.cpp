@@ -2,20 +2,25 @@
 // --model cornell.obj --view-file cornell.view --light-file cornell.light):
 // primary rays from the .view camera through the BVH, a point light with hard
 // shadows (any-hit shadow rays from ulp-offset origins), and Lambert plus Phong
-// shading from each triangle's MTL material (Ka, Kd, Ks).
+// shading from each triangle's MTL material (Ka, Kd, Ks). Arithmetic is in
+// trax::real (double in a --reference build); -DTRAX_RT_VARIANT and
+// -DTRAX_RT_OFFSET choose the intersection and offset formulas
+// (trax/rt/variant.hpp).
 #include "trax.hpp"
 #include "trax/intersect.hpp"
+#include "trax/rt/variant.hpp"
 
 using trax::Color;
 using trax::Point;
 using trax::Ray;
+using trax::real;
 using trax::Vector;
 
 namespace {
 
-constexpr float ambientLight = 0.1f;
-constexpr float phongExponent = 32.0f; // the layout carries no Ns
-constexpr float noHit = 1e30f;
+constexpr real ambientLight = 0.1f;
+constexpr real phongExponent = 32; // the layout carries no Ns
+constexpr real noHit = 1e30f;
 
 struct Material {
   Color ambient, diffuse, specular;
@@ -33,30 +38,30 @@ Color loadColor(int address) {
   return {loadf(address, 0), loadf(address, 1), loadf(address, 2)};
 }
 
-Color shade(const trax::rt::Bvh &bvh, const Ray &ray) {
-  trax::rt::SceneHit hit = bvh.closestHit(ray, 0.0f, noHit);
+Color shade(const trax::rt::selected::Bvh &bvh, const Ray &ray) {
+  trax::rt::SceneHit hit = bvh.closestHit(ray, 0, noHit);
   if (!hit.found())
     return loadColor(GetBackground());
   Material m = loadMaterial(GetMaterials(), hit.materialId());
   Point p = hit.point();
   Vector n = trax::rt::triangleNormal(hit.triangle);
-  if (n.dot(ray.direction) > 0.0f) // the side the ray sees
+  if (n.dot(ray.direction) > 0) // the side the ray sees
     n = -n;
   Color color = m.ambient * ambientLight;
   Point light(loadf(GetLight(), 0), loadf(GetLight(), 1), loadf(GetLight(), 2));
   Vector toLight = light - p;
-  float distance = toLight.length();
-  Vector l = toLight * (1.0f / distance);
-  float lambert = n.dot(l);
-  if (lambert <= 0.0f)
+  real distance = toLight.length();
+  Vector l = toLight * (real(1) / distance);
+  real lambert = n.dot(l);
+  if (lambert <= 0)
     return color;
-  Point origin = trax::rt::offsetRayOrigin(p, n);
-  if (bvh.anyHit(Ray{origin, l}, 0.0f, (light - origin).length()))
+  Point origin = trax::rt::selected::offsetRayOrigin(p, n);
+  if (bvh.anyHit(Ray{origin, l}, 0, (light - origin).length()))
     return color; // in shadow
   color += m.diffuse * lambert;
-  Vector reflected = n * (2.0f * lambert) - l;
-  float highlight = -reflected.dot(ray.direction);
-  if (highlight > 0.0f)
+  Vector reflected = n * (real(2) * lambert) - l;
+  real highlight = -reflected.dot(ray.direction);
+  if (highlight > 0)
     color += m.specular * trax::pow(highlight, phongExponent);
   return color;
 }
@@ -66,14 +71,15 @@ Color shade(const trax::rt::Bvh &bvh, const Ray &ray) {
 void trax_main() {
   trax::Image image;
   trax::Camera camera = trax::Camera::fromGlobalMemory(GetCamera());
-  trax::rt::Bvh bvh(GetBVH());
-  float invWidth = GetInvXRes(), invHeight = GetInvYRes();
+  trax::rt::selected::Bvh bvh(GetBVH());
+  real invWidth = GetInvXRes(), invHeight = GetInvYRes();
   for (int pixel = atomicinc(0); pixel < image.pixels(); pixel = atomicinc(0)) {
     int x = pixel % image.width(), y = pixel / image.width();
-    Ray ray = camera.ray((x + 0.5f) * invWidth, (y + 0.5f) * invHeight);
+    Ray ray = camera.ray((static_cast<real>(x) + 0.5f) * invWidth,
+                         (static_cast<real>(y) + 0.5f) * invHeight);
     Color c = shade(bvh, ray);
     image.set(x, y,
-              Color(trax::fmin(c.r, 1.0f), trax::fmin(c.g, 1.0f),
-                    trax::fmin(c.b, 1.0f)));
+              Color(trax::fmin(c.r, real(1)), trax::fmin(c.g, real(1)),
+                    trax::fmin(c.b, real(1))));
   }
 }

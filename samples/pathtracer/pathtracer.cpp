@@ -11,24 +11,29 @@
 // bounces), rotated per pixel and dimension by a hash (Cranley-Patterson), so
 // a pixel's samples depend on the pixel only: trax_rand's stream belongs to a
 // thread, and which thread takes which pixel differs from run to run and
-// between trax-sim and --host.
+// between trax-sim and --host. The sample points are float in every build; the
+// shading is in trax::real (double in a --reference build), and
+// -DTRAX_RT_VARIANT / -DTRAX_RT_OFFSET choose the formulas
+// (trax/rt/variant.hpp).
 #include "trax.hpp"
 #include "trax/intersect.hpp"
+#include "trax/rt/variant.hpp"
 
 using trax::Color;
 using trax::Point;
 using trax::Ray;
+using trax::real;
 using trax::Vector;
 
 namespace {
 
 // Radiant intensity of the point light (pathtracer.light: 400 mm above the
 // floor, Kd / pi * I / r^2 ~ 0.44 there).
-constexpr float lightIntensity = 3e5f;
+constexpr real lightIntensity = 3e5f;
 // Near the light 1/r^2 would turn the surface around it (and every path that
 // bounces there) into fireflies: closer than 10 cm the falloff stops growing.
-constexpr float minLightDistance2 = 100.0f * 100.0f;
-constexpr float noHit = 1e30f;
+constexpr real minLightDistance2 = real(100) * real(100);
+constexpr real noHit = 1e30f;
 
 Color diffuseOf(int materials, int id) {
   int a = materials + 25 * id + 4; // Kd (docs/memory-layout.md)
@@ -67,50 +72,50 @@ private:
 
 // Two unit vectors completing n to an orthonormal basis (Duff et al. 2017).
 void basis(const Vector &n, Vector &b1, Vector &b2) {
-  float sign = trax::copysign(1.0f, n.z);
-  float a = -1.0f / (sign + n.z);
-  float b = n.x * n.y * a;
-  b1 = Vector(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
+  real sign = trax::copysign(real(1), n.z);
+  real a = real(-1) / (sign + n.z);
+  real b = n.x * n.y * a;
+  b1 = Vector(real(1) + sign * n.x * n.x * a, sign * b, -sign * n.x);
   b2 = Vector(b, sign + n.y * n.y * a, -n.y);
 }
 
 // A cosine-distributed direction around n (its pdf cancels Lambert's cosine
 // and 1/pi, so the path's throughput is multiplied by Kd alone).
-Vector cosineDirection(const Vector &n, float r1, float r2) {
-  float phi = 2.0f * trax::pi * r1;
-  float r = trax::sqrt(r2);
+Vector cosineDirection(const Vector &n, real r1, real r2) {
+  real phi = real(2) * trax::realPi * r1;
+  real r = trax::sqrt(r2);
   Vector b1, b2;
   basis(n, b1, b2);
   return (b1 * (r * trax::cos(phi)) + b2 * (r * trax::sin(phi)) +
-          n * trax::sqrt(trax::fmax(0.0f, 1.0f - r2)))
+          n * trax::sqrt(trax::fmax(real(0), real(1) - r2)))
       .normalized();
 }
 
-Color radiance(const trax::rt::Bvh &bvh, const Ray &cameraRay, int depth,
-               const Point &light, int materials, const PixelSampler &sampler,
-               int sample) {
+Color radiance(const trax::rt::selected::Bvh &bvh, const Ray &cameraRay,
+               int depth, const Point &light, int materials,
+               const PixelSampler &sampler, int sample) {
   Color result, throughput(1, 1, 1);
   Ray ray = cameraRay;
   for (int bounce = 0; bounce < depth; ++bounce) {
-    trax::rt::SceneHit hit = bvh.closestHit(ray, 0.0f, noHit);
+    trax::rt::SceneHit hit = bvh.closestHit(ray, 0, noHit);
     if (!hit.found())
       break; // the box is closed but for the camera's side: no sky
     Color kd = diffuseOf(materials, hit.materialId());
     Point p = hit.point();
     Vector n = trax::rt::triangleNormal(hit.triangle);
-    if (n.dot(ray.direction) > 0.0f)
+    if (n.dot(ray.direction) > 0)
       n = -n;
-    Point origin = trax::rt::offsetRayOrigin(p, n);
+    Point origin = trax::rt::selected::offsetRayOrigin(p, n);
     // Direct light: Kd / pi * I * cos / r^2 when the light is visible.
     Vector toLight = light - origin;
-    float distance2 = toLight.lengthSquared();
-    float distance = trax::sqrt(distance2);
-    Vector l = toLight * (1.0f / distance);
-    float cosine = n.dot(l);
-    if (cosine > 0.0f && !bvh.anyHit(Ray{origin, l}, 0.0f, distance))
+    real distance2 = toLight.lengthSquared();
+    real distance = trax::sqrt(distance2);
+    Vector l = toLight * (real(1) / distance);
+    real cosine = n.dot(l);
+    if (cosine > 0 && !bvh.anyHit(Ray{origin, l}, 0, distance))
       result += throughput * kd *
                 (lightIntensity * cosine /
-                 (trax::pi * trax::fmax(distance2, minLightDistance2)));
+                 (trax::realPi * trax::fmax(distance2, minLightDistance2)));
     throughput = throughput * kd;
     ray = Ray{origin, cosineDirection(n, sampler.get(sample, 2 + 2 * bounce),
                                       sampler.get(sample, 3 + 2 * bounce))};
@@ -123,27 +128,28 @@ Color radiance(const trax::rt::Bvh &bvh, const Ray &cameraRay, int depth,
 void trax_main() {
   trax::Image image;
   trax::Camera camera = trax::Camera::fromGlobalMemory(GetCamera());
-  trax::rt::Bvh bvh(GetBVH());
+  trax::rt::selected::Bvh bvh(GetBVH());
   int samples = loadi(0, TRAX_NUM_SAMPLES), depth = loadi(0, TRAX_RAY_DEPTH);
   int materials = GetMaterials();
   int hammersley = loadi(0, TRAX_START_HAMMERSLEY);
   Point light(loadf(GetLight(), 0), loadf(GetLight(), 1), loadf(GetLight(), 2));
-  float invWidth = GetInvXRes(), invHeight = GetInvYRes();
-  float invSamples = 1.0f / static_cast<float>(samples);
+  real invWidth = GetInvXRes(), invHeight = GetInvYRes();
+  real invSamples = real(1) / static_cast<real>(samples);
   for (int pixel = atomicinc(0); pixel < image.pixels(); pixel = atomicinc(0)) {
     int x = pixel % image.width(), y = pixel / image.width();
     Color sum;
     PixelSampler sampler(pixel, hammersley);
     for (int s = 0; s < samples; ++s) {
       float jx = sampler.get(s, 0), jy = sampler.get(s, 1);
-      Ray ray = camera.ray((x + jx) * invWidth, (y + jy) * invHeight);
+      Ray ray = camera.ray((static_cast<real>(x) + jx) * invWidth,
+                           (static_cast<real>(y) + jy) * invHeight);
       sum += radiance(bvh, ray, depth, light, materials, sampler, s);
     }
     Color c = sum * invSamples;
     // Clamp, then gamma 2 for display.
     image.set(x, y,
-              Color(trax::sqrt(trax::fmin(c.r, 1.0f)),
-                    trax::sqrt(trax::fmin(c.g, 1.0f)),
-                    trax::sqrt(trax::fmin(c.b, 1.0f))));
+              Color(trax::sqrt(trax::fmin(c.r, real(1))),
+                    trax::sqrt(trax::fmin(c.g, real(1))),
+                    trax::sqrt(trax::fmin(c.b, real(1)))));
   }
 }

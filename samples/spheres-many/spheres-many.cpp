@@ -5,61 +5,67 @@
 // test of trax/rt/box.hpp); spheres use the precise intersection of
 // trax/rt/sphere.hpp (the ground's radius of 1000 next to radii of 0.2 is
 // where the textbook formula loses digits) and shadow rays leave from
-// ulp-offset origins (trax/rt/offset.hpp).
+// ulp-offset origins (trax/rt/offset.hpp). Arithmetic is in trax::real (double
+// in a --reference build); -DTRAX_RT_VARIANT and -DTRAX_RT_OFFSET choose the
+// formulas (trax/rt/variant.hpp).
 #include "trax.hpp"
 #include "trax/intersect.hpp"
+#include "trax/rt/variant.hpp"
 
 using trax::Color;
 using trax::Point;
 using trax::Ray;
+using trax::real;
 using trax::Vector;
 
 namespace {
 
 constexpr int gridSize = 10;
-constexpr float spacing = 0.6f;
-constexpr float maxRadius = 0.25f;
-constexpr float noHit = 1e30f;
+constexpr real spacing = 0.6f;
+constexpr real maxRadius = 0.25f;
+constexpr real noHit = 1e30f;
 
 // Sphere (row, column), computed instead of stored: every thread would
 // otherwise copy 100 spheres into its small local store.
-float radiusOf(int row, int column) {
-  return 0.12f + 0.013f * static_cast<float>((row * 7 + column * 3) % 10);
+real radiusOf(int row, int column) {
+  return 0.12f + 0.013f * static_cast<real>((row * 7 + column * 3) % 10);
 }
 Point centerOf(int row, int column) {
-  float x = (static_cast<float>(column) - 0.5f * (gridSize - 1)) * spacing;
-  float z = (static_cast<float>(row) - 0.5f * (gridSize - 1)) * spacing;
+  real x = (static_cast<real>(column) - 0.5f * (gridSize - 1)) * spacing;
+  real z = (static_cast<real>(row) - 0.5f * (gridSize - 1)) * spacing;
   return {x, radiusOf(row, column), z};
 }
 Color colorOf(int row, int column) {
-  float r = static_cast<float>((row * 5 + column * 2) % 7) / 6.0f;
-  float g = static_cast<float>((row * 3 + column * 5) % 5) / 4.0f;
-  float b = static_cast<float>((row + column * 4) % 6) / 5.0f;
+  real r = static_cast<real>((row * 5 + column * 2) % 7) / real(6);
+  real g = static_cast<real>((row * 3 + column * 5) % 5) / real(4);
+  real b = static_cast<real>((row + column * 4) % 6) / real(5);
   return {0.15f + 0.8f * r, 0.15f + 0.8f * g, 0.15f + 0.8f * b};
 }
 
 // The closest sphere in (tMin, tMax): index row * gridSize + column, -2 for
 // the ground, -1 for none.
-int closestHit(const Ray &ray, float tMin, float tMax, float &tHit) {
+int closestHit(const Ray &ray, real tMin, real tMax, real &tHit) {
   int hit = -1;
   tHit = tMax;
-  float t = -ray.origin.y / ray.direction.y; // the ground, y = 0
+  real t = -ray.origin.y / ray.direction.y; // the ground, y = 0
   if (t > tMin && t < tHit) {
     tHit = t;
     hit = -2;
   }
-  trax::rt::BoxRay boxRay(ray);
-  float half = 0.5f * gridSize * spacing;
+  trax::rt::selected::BoxRay boxRay(ray);
+  real half = 0.5f * gridSize * spacing;
   for (int row = 0; row < gridSize; ++row) {
-    float z = (static_cast<float>(row) - 0.5f * (gridSize - 1)) * spacing;
-    float tEnter;
-    if (!trax::rt::intersectBox(boxRay, Point(-half, 0.0f, z - maxRadius),
-                                Point(half, 2.0f * maxRadius, z + maxRadius),
-                                tMin, tHit, tEnter))
+    real z = (static_cast<real>(row) - 0.5f * (gridSize - 1)) * spacing;
+    real tEnter;
+    if (!trax::rt::selected::intersectBox(
+            boxRay, Point(-half, 0, z - maxRadius),
+            Point(half, real(2) * maxRadius, z + maxRadius), tMin, tHit,
+            tEnter))
       continue;
     for (int column = 0; column < gridSize; ++column)
-      if (trax::rt::intersectSphere(ray, centerOf(row, column),
-                                    radiusOf(row, column), tMin, tHit, t)) {
+      if (trax::rt::selected::intersectSphere(ray, centerOf(row, column),
+                                              radiusOf(row, column), tMin, tHit,
+                                              t)) {
         tHit = t;
         hit = row * gridSize + column;
       }
@@ -68,27 +74,27 @@ int closestHit(const Ray &ray, float tMin, float tMax, float &tHit) {
 }
 
 Color shade(const Ray &ray, const Point &light) {
-  float t;
-  int hit = closestHit(ray, 0.0f, noHit, t);
+  real t;
+  int hit = closestHit(ray, 0, noHit, t);
   if (hit == -1)
     return Color(0.55f, 0.7f, 0.95f) * (0.6f + 0.4f * ray.direction.y);
   int row = hit / gridSize, column = hit % gridSize;
   Color albedo = hit == -2 ? Color(0.8f, 0.8f, 0.7f) : colorOf(row, column);
   Point p = ray.at(t);
-  Vector n(0.0f, 1.0f, 0.0f);
+  Vector n(0, 1, 0);
   if (hit == -2)
-    p.y = 0.0f; // exactly on the plane, as the offset assumes
+    p.y = 0; // exactly on the plane, as the offset assumes
   else
     n = (p - centerOf(row, column)).normalized();
   Color color = albedo * 0.08f;
   Vector toLight = light - p;
-  float distance = toLight.length();
-  Vector l = toLight * (1.0f / distance);
-  float lambert = n.dot(l);
-  if (lambert > 0.0f) {
-    Point origin = trax::rt::offsetRayOrigin(p, n);
-    float tShadow;
-    if (closestHit(Ray{origin, l}, 0.0f, distance, tShadow) == -1)
+  real distance = toLight.length();
+  Vector l = toLight * (real(1) / distance);
+  real lambert = n.dot(l);
+  if (lambert > 0) {
+    Point origin = trax::rt::selected::offsetRayOrigin(p, n);
+    real tShadow;
+    if (closestHit(Ray{origin, l}, 0, distance, tShadow) == -1)
       color += albedo * lambert;
   }
   return color;
@@ -98,15 +104,16 @@ Color shade(const Ray &ray, const Point &light) {
 
 void trax_main() {
   trax::Image image;
-  float aspect =
-      static_cast<float>(image.width()) / static_cast<float>(image.height());
-  trax::Camera camera(Point(0.0f, 2.6f, 5.2f), Point(0.0f, 0.0f, 0.0f),
-                      Vector(0.0f, 1.0f, 0.0f), 45.0f, aspect);
-  Point light(-4.0f, 7.0f, 4.0f);
-  float invWidth = GetInvXRes(), invHeight = GetInvYRes();
+  real aspect =
+      static_cast<real>(image.width()) / static_cast<real>(image.height());
+  trax::Camera camera(Point(0, 2.6f, 5.2f), Point(0, 0, 0), Vector(0, 1, 0), 45,
+                      aspect);
+  Point light(-4, 7, 4);
+  real invWidth = GetInvXRes(), invHeight = GetInvYRes();
   for (int pixel = atomicinc(0); pixel < image.pixels(); pixel = atomicinc(0)) {
     int x = pixel % image.width(), y = pixel / image.width();
-    Ray ray = camera.ray((x + 0.5f) * invWidth, (y + 0.5f) * invHeight);
+    Ray ray = camera.ray((static_cast<real>(x) + 0.5f) * invWidth,
+                         (static_cast<real>(y) + 0.5f) * invHeight);
     image.set(x, y, shade(ray, light));
   }
 }

@@ -3,18 +3,20 @@
 // + point does not compile), colours, rays, spheres, a pinhole camera, the
 // frame buffer and typed access to global memory. Everything is passed by const
 // reference (the stack is a small local store) and inlines to plain float
-// arithmetic.
+// arithmetic. The scalar is trax::real (trax/real.hpp): float, or double in a
+// --reference build.
 #pragma once
 
 #include "trax/global.hpp"
 #include "trax/math.hpp"
+#include "trax/real.hpp"
 
 namespace trax {
 
 struct Vector {
-  float x = 0, y = 0, z = 0;
+  real x = 0, y = 0, z = 0;
   constexpr Vector() = default;
-  constexpr Vector(float x, float y, float z) : x(x), y(y), z(z) {}
+  constexpr Vector(real x, real y, real z) : x(x), y(y), z(z) {}
 
   constexpr Vector operator+(const Vector &v) const {
     return {x + v.x, y + v.y, z + v.z};
@@ -23,31 +25,31 @@ struct Vector {
     return {x - v.x, y - v.y, z - v.z};
   }
   constexpr Vector operator-() const { return {-x, -y, -z}; }
-  constexpr Vector operator*(float s) const { return {x * s, y * s, z * s}; }
-  constexpr Vector operator/(float s) const { return *this * (1.0f / s); }
+  constexpr Vector operator*(real s) const { return {x * s, y * s, z * s}; }
+  constexpr Vector operator/(real s) const { return *this * (real(1) / s); }
   constexpr Vector &operator+=(const Vector &v) { return *this = *this + v; }
   constexpr Vector &operator-=(const Vector &v) { return *this = *this - v; }
-  constexpr Vector &operator*=(float s) { return *this = *this * s; }
+  constexpr Vector &operator*=(real s) { return *this = *this * s; }
 
-  constexpr float dot(const Vector &v) const {
+  constexpr real dot(const Vector &v) const {
     return x * v.x + y * v.y + z * v.z;
   }
   constexpr Vector cross(const Vector &v) const {
     return {y * v.z - z * v.y, z * v.x - x * v.z, x * v.y - y * v.x};
   }
-  constexpr float lengthSquared() const { return dot(*this); }
-  float length() const { return trax::sqrt(lengthSquared()); }
-  Vector normalized() const { return *this * invsqrt(lengthSquared()); }
+  constexpr real lengthSquared() const { return dot(*this); }
+  real length() const { return trax::sqrt(lengthSquared()); }
+  Vector normalized() const { return *this * trax::rsqrt(lengthSquared()); }
 };
-constexpr Vector operator*(float s, const Vector &v) { return v * s; }
-constexpr float dot(const Vector &a, const Vector &b) { return a.dot(b); }
+constexpr Vector operator*(real s, const Vector &v) { return v * s; }
+constexpr real dot(const Vector &a, const Vector &b) { return a.dot(b); }
 constexpr Vector cross(const Vector &a, const Vector &b) { return a.cross(b); }
 inline Vector normalize(const Vector &v) { return v.normalized(); }
 
 struct Point {
-  float x = 0, y = 0, z = 0;
+  real x = 0, y = 0, z = 0;
   constexpr Point() = default;
-  constexpr Point(float x, float y, float z) : x(x), y(y), z(z) {}
+  constexpr Point(real x, real y, real z) : x(x), y(y), z(z) {}
 
   constexpr Point operator+(const Vector &v) const {
     return {x + v.x, y + v.y, z + v.z};
@@ -64,50 +66,50 @@ struct Point {
 };
 
 struct Color {
-  float r = 0, g = 0, b = 0;
+  real r = 0, g = 0, b = 0;
   constexpr Color() = default;
-  constexpr Color(float r, float g, float b) : r(r), g(g), b(b) {}
+  constexpr Color(real r, real g, real b) : r(r), g(g), b(b) {}
   constexpr Color operator+(const Color &c) const {
     return {r + c.r, g + c.g, b + c.b};
   }
   constexpr Color operator*(const Color &c) const {
     return {r * c.r, g * c.g, b * c.b};
   }
-  constexpr Color operator*(float s) const { return {r * s, g * s, b * s}; }
+  constexpr Color operator*(real s) const { return {r * s, g * s, b * s}; }
   constexpr Color &operator+=(const Color &c) { return *this = *this + c; }
-  constexpr Color &operator*=(float s) { return *this = *this * s; }
+  constexpr Color &operator*=(real s) { return *this = *this * s; }
 };
-constexpr Color operator*(float s, const Color &c) { return c * s; }
+constexpr Color operator*(real s, const Color &c) { return c * s; }
 
 struct Ray {
   Point origin;
   Vector direction;
-  constexpr Point at(float t) const { return origin + direction * t; }
+  constexpr Point at(real t) const { return origin + direction * t; }
 };
 
 struct Sphere {
   Point center;
-  float radius = 1;
+  real radius = 1;
   Color color{1, 1, 1};
 
   // The nearest t in (tMin, tMax) where `ray` enters or leaves the sphere;
   // false if none.
-  bool intersect(const Ray &ray, float tMin, float tMax, float &t) const {
+  bool intersect(const Ray &ray, real tMin, real tMax, real &t) const {
     Vector oc = ray.origin - center;
-    float a = ray.direction.lengthSquared();
-    float halfB = oc.dot(ray.direction);
-    float c = oc.lengthSquared() - radius * radius;
-    float discriminant = halfB * halfB - a * c;
-    if (discriminant < 0.0f)
+    real a = ray.direction.lengthSquared();
+    real halfB = oc.dot(ray.direction);
+    real c = oc.lengthSquared() - radius * radius;
+    real discriminant = halfB * halfB - a * c;
+    if (discriminant < real(0))
       return false;
-    float root = trax::sqrt(discriminant);
-    float inverseA = 1.0f / a;
-    float near = (-halfB - root) * inverseA;
+    real root = trax::sqrt(discriminant);
+    real inverseA = real(1) / a;
+    real near = (-halfB - root) * inverseA;
     if (near > tMin && near < tMax) {
       t = near;
       return true;
     }
-    float far = (-halfB + root) * inverseA;
+    real far = (-halfB + root) * inverseA;
     if (far > tMin && far < tMax) {
       t = far;
       return true;
@@ -115,7 +117,7 @@ struct Sphere {
     return false;
   }
   Vector normalAt(const Point &p) const {
-    return (p - center) * (1.0f / radius);
+    return (p - center) * (real(1) / radius);
   }
 };
 
@@ -125,15 +127,15 @@ class Camera {
 public:
   constexpr Camera() = default;
   Camera(const Point &eye, const Point &target, const Vector &up,
-         float verticalFovDegrees, float aspect)
+         real verticalFovDegrees, real aspect)
       : eye_(eye) {
     Vector w = (eye - target).normalized();
     Vector u = up.cross(w).normalized();
     Vector v = w.cross(u);
-    float halfHeight = trax::tan(verticalFovDegrees * (pi / 360.0f));
-    float halfWidth = aspect * halfHeight;
-    across_ = u * (2.0f * halfWidth);
-    upSpan_ = v * (2.0f * halfHeight);
+    real halfHeight = trax::tan(verticalFovDegrees * (realPi / real(360)));
+    real halfWidth = aspect * halfHeight;
+    across_ = u * (real(2) * halfWidth);
+    upSpan_ = v * (real(2) * halfHeight);
     lowerLeft_ = -w - u * halfWidth - v * halfHeight;
   }
   // The camera trax-sim loads from a .view file (START_CAMERA,
@@ -148,7 +150,7 @@ public:
         Vector(loadf(address, 9), loadf(address, 10), loadf(address, 11));
     return c;
   }
-  Ray ray(float u, float v) const {
+  Ray ray(real u, real v) const {
     return {eye_, (lowerLeft_ + across_ * u + upSpan_ * v).normalized()};
   }
   constexpr const Point &eye() const { return eye_; }
@@ -174,9 +176,10 @@ public:
   void set(int x, int y, const Color &c) const { setPixel(y * width_ + x, c); }
   void setPixel(int index, const Color &c) const {
     int a = start_ + 3 * index;
-    storef(c.r, a, 0);
-    storef(c.g, a, 1);
-    storef(c.b, a, 2);
+    // The frame buffer is float (a reference build rounds its doubles here).
+    storef(static_cast<float>(c.r), a, 0);
+    storef(static_cast<float>(c.g), a, 1);
+    storef(static_cast<float>(c.b), a, 2);
   }
 
 private:

@@ -11,9 +11,11 @@
 
 namespace trax::rt {
 
-// n u / (1 - n u), u = 2^-24 (pbrt's gamma(n)): the relative error bound of n
-// rounded float operations.
-constexpr float gamma(int n) { return (n * 0x1p-24f) / (1.0f - n * 0x1p-24f); }
+// n u / (1 - n u), u = 2^-24 for real and 2^-53 for double (pbrt's gamma(n)):
+// the relative error bound of n rounded operations.
+constexpr real gamma(int n) {
+  return (n * unitRoundoff) / (real(1) - n * unitRoundoff);
+}
 
 // A ray with its per-ray reciprocal direction, for many box tests.
 struct BoxRay {
@@ -22,22 +24,22 @@ struct BoxRay {
   BoxRay() = default;
   explicit BoxRay(const Ray &ray)
       : origin(ray.origin),
-        inverseDirection(1.0f / ray.direction.x, 1.0f / ray.direction.y,
-                         1.0f / ray.direction.z) {}
+        inverseDirection(real(1) / ray.direction.x, real(1) / ray.direction.y,
+                         real(1) / ray.direction.z) {}
 };
 
 namespace detail {
 // Narrows [t0, t1] to one slab; false when it empties.
-TRAX_ALWAYS_INLINE bool clipSlab(float lo, float hi, float origin,
-                                 float inverse, float &t0, float &t1) {
-  float tNear = (lo - origin) * inverse;
-  float tFar = (hi - origin) * inverse;
+TRAX_ALWAYS_INLINE bool clipSlab(real lo, real hi, real origin, real inverse,
+                                 real &t0, real &t1) {
+  real tNear = (lo - origin) * inverse;
+  real tFar = (hi - origin) * inverse;
   if (tNear > tFar) {
-    float swap = tNear;
+    real swap = tNear;
     tNear = tFar;
     tFar = swap;
   }
-  tFar *= 1.0f + 2.0f * gamma(3);
+  tFar *= real(1) + real(2) * gamma(3);
   // Written so that a NaN bound keeps the current interval.
   t0 = tNear > t0 ? tNear : t0;
   t1 = tFar < t1 ? tFar : t1;
@@ -48,9 +50,9 @@ TRAX_ALWAYS_INLINE bool clipSlab(float lo, float hi, float origin,
 // Whether the ray meets the box [lo, hi] within (tMin, tMax); tEnter is where
 // it enters (tMin if it starts inside).
 TRAX_ALWAYS_INLINE bool intersectBox(const BoxRay &ray, const Point &lo,
-                                     const Point &hi, float tMin, float tMax,
-                                     float &tEnter) {
-  float t0 = tMin, t1 = tMax;
+                                     const Point &hi, real tMin, real tMax,
+                                     real &tEnter) {
+  real t0 = tMin, t1 = tMax;
   if (!detail::clipSlab(lo.x, hi.x, ray.origin.x, ray.inverseDirection.x, t0,
                         t1) ||
       !detail::clipSlab(lo.y, hi.y, ray.origin.y, ray.inverseDirection.y, t0,

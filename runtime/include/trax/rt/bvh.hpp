@@ -22,13 +22,13 @@ inline constexpr int bvhStackSize = 64;
 // so a node is skipped only when it starts beyond the closest hit by more than
 // that: a triangle lying on its box's face is then never culled by an entry
 // distance rounded up past it.
-inline constexpr float bvhCullScale = 1.0f + 2.0f * gamma(3);
+inline constexpr real bvhCullScale = real(1) + real(2) * gamma(3);
 
 // The closest hit: the triangle's word address (-1 for none), t and the
 // barycentric weights of its vertices 1 and 2.
 struct SceneHit {
   int triangle = -1;
-  float t = 0, u = 0, v = 0;
+  real t = 0, u = 0, v = 0;
   bool found() const { return triangle >= 0; }
   int materialId() const { return loadi(triangle, 10); }
   int objectId() const { return loadi(triangle, 9); }
@@ -45,7 +45,7 @@ TRAX_ALWAYS_INLINE Point triangleVertex(int triangle, int corner) {
 // ray.at(t), as a secondary ray's origin: its error is relative to the
 // vertices' coordinates, which offsetRayOrigin's ulp offset is made for
 // (ray.at(t) errs by the ulps of the ray's origin and t).
-inline Point trianglePoint(int triangle, float u, float v) {
+inline Point trianglePoint(int triangle, real u, real v) {
   Point p0 = triangleVertex(triangle, 0);
   return p0 + (triangleVertex(triangle, 1) - p0) * u +
          (triangleVertex(triangle, 2) - p0) * v;
@@ -66,7 +66,7 @@ inline Point SceneHit::point() const { return trianglePoint(triangle, u, v); }
 struct RobustFormulas {
   using BoxRay = rt::BoxRay;
   using TriangleRay = rt::TriangleRay;
-  static constexpr float cullScale = bvhCullScale;
+  static constexpr real cullScale = bvhCullScale;
   template <class... Args> static bool box(Args &&...args) {
     return rt::intersectBox(static_cast<Args &&>(args)...);
   }
@@ -84,7 +84,7 @@ public:
   explicit BasicBvh(int rootAddress) : root_(rootAddress) {}
 
   // The closest triangle with t in (tMin, tMax).
-  SceneHit closestHit(const Ray &ray, float tMin, float tMax) const {
+  SceneHit closestHit(const Ray &ray, real tMin, real tMax) const {
     SceneHit hit;
     hit.t = tMax;
     traverse<false>(ray, tMin, hit);
@@ -92,7 +92,7 @@ public:
   }
 
   // Whether any triangle has t in (tMin, tMax).
-  bool anyHit(const Ray &ray, float tMin, float tMax) const {
+  bool anyHit(const Ray &ray, real tMin, real tMax) const {
     SceneHit hit;
     hit.t = tMax;
     return traverse<true>(ray, tMin, hit);
@@ -108,8 +108,8 @@ private:
 
   int nodeAddress(int index) const { return root_ + bvhNodeWords * index; }
 
-  bool box(const BoxRay &ray, int index, float tMin, float tMax,
-           float &tEnter) const {
+  bool box(const BoxRay &ray, int index, real tMin, real tMax,
+           real &tEnter) const {
     int a = nodeAddress(index);
     Point lo(loadf(a, 0), loadf(a, 1), loadf(a, 2));
     Point hi(loadf(a, 3), loadf(a, 4), loadf(a, 5));
@@ -118,7 +118,7 @@ private:
 
   // Tests a leaf's triangles; true when one was hit (hit.t shrinks to it).
   template <bool stopAtFirst>
-  static bool leaf(const TriangleRay &ray, int first, int count, float tMin,
+  static bool leaf(const TriangleRay &ray, int first, int count, real tMin,
                    SceneHit &hit) {
     bool any = false;
     for (int i = 0; i < count; ++i) {
@@ -143,14 +143,14 @@ private:
   }
 
   template <bool stopAtFirst>
-  bool traverse(const Ray &ray, float tMin, SceneHit &hit) const {
+  bool traverse(const Ray &ray, real tMin, SceneHit &hit) const {
     BoxRay boxRay(ray);
     TriangleRay triangleRay(ray);
-    float tEnter;
+    real tEnter;
     if (!box(boxRay, 0, tMin, hit.t * Formulas::cullScale, tEnter))
       return false;
     int stackNode[bvhStackSize];
-    float stackEnter[bvhStackSize];
+    real stackEnter[bvhStackSize];
     int top = 0;
     int node = 0;
     bool any = false;
@@ -158,8 +158,8 @@ private:
       int a = nodeAddress(node);
       int count = loadi(a, 6), first = loadi(a, 7);
       if (count < 0) { // interior: children first, first + 1
-        float tLeft, tRight;
-        float tCull = hit.t * Formulas::cullScale;
+        real tLeft, tRight;
+        real tCull = hit.t * Formulas::cullScale;
         bool left = box(boxRay, first, tMin, tCull, tLeft);
         bool right = box(boxRay, first + 1, tMin, tCull, tRight);
         if (left && right) {

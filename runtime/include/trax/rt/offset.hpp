@@ -16,16 +16,32 @@ namespace trax::rt {
 
 namespace detail {
 // Below this magnitude a coordinate moves by a float offset, not ulps.
-inline constexpr float offsetOriginLimit = 1.0f / 32.0f;
-inline constexpr float offsetFloatScale = 1.0f / 65536.0f;
+inline constexpr real offsetOriginLimit = real(1) / real(32);
 // Ulps moved per unit of normal component.
-inline constexpr float offsetIntScale = 256.0f;
+inline constexpr real offsetIntScale = 256.0f;
+// The float step near zero: the paper's 1/65536 for float; for double the same
+// number of double ulps at the same magnitude (2^-29 times smaller).
+inline constexpr real offsetFloatScale =
+    sizeof(real) == 4 ? real(1.0f / 65536.0f) : real(0x1p-45f);
+// 256 ulps relative to a coordinate: 2^8 x 2^-23 (float) or 2^8 x 2^-52.
+inline constexpr real offsetRelativeStep =
+    sizeof(real) == 4 ? real(0x1p-15f) : real(0x1p-44f);
 
-TRAX_ALWAYS_INLINE float offsetCoordinate(float p, float n, float step) {
-  int ulps = static_cast<int>(offsetIntScale * n);
-  int bits = __builtin_bit_cast(int, p);
+// The scalar's bits as a signed integer of the same size.
+template <int Bytes> struct SignedBits;
+template <> struct SignedBits<4> {
+  using type = int;
+};
+template <> struct SignedBits<8> {
+  using type = long long;
+};
+using RealBits = SignedBits<sizeof(real)>::type;
+
+TRAX_ALWAYS_INLINE real offsetCoordinate(real p, real n, real step) {
+  RealBits ulps = static_cast<RealBits>(offsetIntScale * n);
+  RealBits bits = __builtin_bit_cast(RealBits, p);
   // Moving the bits away from zero grows |p|; toward zero shrinks it.
-  float moved = __builtin_bit_cast(float, bits + (p < 0.0f ? -ulps : ulps));
+  real moved = __builtin_bit_cast(real, bits + (p < real(0) ? -ulps : ulps));
   return trax::fabs(p) < offsetOriginLimit ? p + step * n : moved;
 }
 } // namespace detail
@@ -33,10 +49,11 @@ TRAX_ALWAYS_INLINE float offsetCoordinate(float p, float n, float step) {
 // `p` moved off its surface to the side `n` points to (n: the geometric normal,
 // unit length, on the side the new ray leaves from).
 TRAX_ALWAYS_INLINE Point offsetRayOrigin(const Point &p, const Vector &n) {
-  float largest =
+  real largest =
       trax::fmax(trax::fabs(p.x), trax::fmax(trax::fabs(p.y), trax::fabs(p.z)));
-  // 256 ulps of `largest` (2^8 x 2^-23 relative).
-  float step = trax::fmax(detail::offsetFloatScale, largest * 0x1p-15f);
+  // 256 ulps of `largest`.
+  real step = trax::fmax(detail::offsetFloatScale,
+                         largest * detail::offsetRelativeStep);
   return {detail::offsetCoordinate(p.x, n.x, step),
           detail::offsetCoordinate(p.y, n.y, step),
           detail::offsetCoordinate(p.z, n.z, step)};

@@ -13,21 +13,21 @@ namespace trax::rt {
 // Both parameters where the ray's line meets the sphere, tNear <= tFar; false
 // if it misses.
 TRAX_ALWAYS_INLINE bool intersectSphereRoots(const Ray &ray,
-                                             const Point &center, float radius,
-                                             float &tNear, float &tFar) {
+                                             const Point &center, real radius,
+                                             real &tNear, real &tFar) {
   Vector f = ray.origin - center;
   const Vector &d = ray.direction;
-  float a = d.dot(d);
-  float bHalf = -f.dot(d);
-  float c = f.dot(f) - radius * radius;
+  real a = d.dot(d);
+  real bHalf = -f.dot(d);
+  real c = f.dot(f) - radius * radius;
   Vector closest = f + d * (bHalf / a); // f minus its projection on d
-  float disc = radius * radius - closest.dot(closest);
-  if (!(disc >= 0.0f))
+  real disc = radius * radius - closest.dot(closest);
+  if (!(disc >= real(0)))
     return false;
-  float q = bHalf + trax::copysign(trax::sqrt(a * disc), bHalf);
-  float t0 = c / q, t1 = q / a;
-  if (q == 0.0f) // the ray starts at the centre's projection on a tangent
-    t0 = t1 = 0.0f;
+  real q = bHalf + trax::copysign(trax::sqrt(a * disc), bHalf);
+  real t0 = c / q, t1 = q / a;
+  if (q == real(0)) // the ray starts at the centre's projection on a tangent
+    t0 = t1 = real(0);
   tNear = trax::fmin(t0, t1);
   tFar = trax::fmax(t0, t1);
   return true;
@@ -36,9 +36,9 @@ TRAX_ALWAYS_INLINE bool intersectSphereRoots(const Ray &ray,
 // The nearest parameter in (tMin, tMax) where `ray` enters or leaves the
 // sphere; false if none.
 TRAX_ALWAYS_INLINE bool intersectSphere(const Ray &ray, const Point &center,
-                                        float radius, float tMin, float tMax,
-                                        float &t) {
-  float tNear, tFar;
+                                        real radius, real tMin, real tMax,
+                                        real &t) {
+  real tNear, tFar;
   if (!intersectSphereRoots(ray, center, radius, tNear, tFar))
     return false;
   if (tNear > tMin && tNear < tMax) {

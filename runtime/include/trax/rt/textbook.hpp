@@ -6,7 +6,7 @@
 // - ray/box: the slab test without pbrt's 1 + 2 gamma(3) enlargement of the
 //   far bound, and a BVH that culls nodes at exactly the closest hit;
 // - ray/triangle: Moller-Trumbore ("Fast, Minimum Storage Ray/Triangle
-//   Intersection", 1997) in float, whose edge tests depend on the ray's origin
+//   Intersection", 1997), whose edge tests depend on the ray's origin
 //   and the third vertex, so rays can pass between triangles sharing an edge;
 // - secondary rays: a fixed epsilon (simtrax's --epsilon default, 1e-4) along
 //   the normal, or as t_min, whatever the scene's scale.
@@ -20,35 +20,38 @@ namespace trax::rt::textbook {
 
 // The scene-independent epsilon of textbook ray tracers (simtrax's default
 // EPSILON slot): the offset of secondary-ray origins, or their t_min.
-inline constexpr float epsilon = 1e-4f;
+#ifndef TRAX_RT_EPSILON
+#define TRAX_RT_EPSILON 1e-4f // a float literal: TRaX has no double
+#endif
+inline constexpr real epsilon = static_cast<real>(TRAX_RT_EPSILON);
 
 // --- sphere ---
 
 // Both parameters where the ray's line meets the sphere, tNear <= tFar; false
 // if it misses: t = (-b -+ sqrt(b^2 - 4ac)) / 2a.
 TRAX_ALWAYS_INLINE bool intersectSphereRoots(const Ray &ray,
-                                             const Point &center, float radius,
-                                             float &tNear, float &tFar) {
+                                             const Point &center, real radius,
+                                             real &tNear, real &tFar) {
   Vector f = ray.origin - center;
   const Vector &d = ray.direction;
-  float a = d.dot(d);
-  float b = 2.0f * f.dot(d);
-  float c = f.dot(f) - radius * radius;
-  float disc = b * b - 4.0f * a * c;
-  if (disc < 0.0f)
+  real a = d.dot(d);
+  real b = real(2) * f.dot(d);
+  real c = f.dot(f) - radius * radius;
+  real disc = b * b - real(4) * a * c;
+  if (disc < real(0))
     return false;
-  float root = trax::sqrt(disc);
-  tNear = (-b - root) / (2.0f * a);
-  tFar = (-b + root) / (2.0f * a);
+  real root = trax::sqrt(disc);
+  tNear = (-b - root) / (real(2) * a);
+  tFar = (-b + root) / (real(2) * a);
   return true;
 }
 
 // The nearest parameter in (tMin, tMax) where `ray` enters or leaves the
 // sphere; false if none.
 TRAX_ALWAYS_INLINE bool intersectSphere(const Ray &ray, const Point &center,
-                                        float radius, float tMin, float tMax,
-                                        float &t) {
-  float tNear, tFar;
+                                        real radius, real tMin, real tMax,
+                                        real &t) {
+  real tNear, tFar;
   if (!intersectSphereRoots(ray, center, radius, tNear, tFar))
     return false;
   if (tNear > tMin && tNear < tMax) {
@@ -68,12 +71,12 @@ using rt::BoxRay;
 
 namespace detail {
 // Narrows [t0, t1] to one slab; false when it empties.
-TRAX_ALWAYS_INLINE bool clipSlab(float lo, float hi, float origin,
-                                 float inverse, float &t0, float &t1) {
-  float tNear = (lo - origin) * inverse;
-  float tFar = (hi - origin) * inverse;
+TRAX_ALWAYS_INLINE bool clipSlab(real lo, real hi, real origin, real inverse,
+                                 real &t0, real &t1) {
+  real tNear = (lo - origin) * inverse;
+  real tFar = (hi - origin) * inverse;
   if (tNear > tFar) {
-    float swap = tNear;
+    real swap = tNear;
     tNear = tFar;
     tFar = swap;
   }
@@ -86,9 +89,9 @@ TRAX_ALWAYS_INLINE bool clipSlab(float lo, float hi, float origin,
 // Whether the ray meets the box [lo, hi] within (tMin, tMax); tEnter is where
 // it enters. The slabs' far bounds are used as rounded.
 TRAX_ALWAYS_INLINE bool intersectBox(const BoxRay &ray, const Point &lo,
-                                     const Point &hi, float tMin, float tMax,
-                                     float &tEnter) {
-  float t0 = tMin, t1 = tMax;
+                                     const Point &hi, real tMin, real tMax,
+                                     real &tEnter) {
+  real t0 = tMin, t1 = tMax;
   if (!detail::clipSlab(lo.x, hi.x, ray.origin.x, ray.inverseDirection.x, t0,
                         t1) ||
       !detail::clipSlab(lo.y, hi.y, ray.origin.y, ray.inverseDirection.y, t0,
@@ -121,25 +124,25 @@ using rt::TriangleHit;
 // Only an exactly zero determinant is rejected (the paper's 1e-6 would also
 // reject every triangle smaller than about 1e-3).
 TRAX_ALWAYS_INLINE bool
-intersectTrianglePermuted(const TriangleRay &r, float p0x, float p0y, float p0z,
-                          float p1x, float p1y, float p1z, float p2x, float p2y,
-                          float p2z, float tMin, float tMax, TriangleHit &hit) {
+intersectTrianglePermuted(const TriangleRay &r, real p0x, real p0y, real p0z,
+                          real p1x, real p1y, real p1z, real p2x, real p2y,
+                          real p2z, real tMin, real tMax, TriangleHit &hit) {
   Point p0(p0x, p0y, p0z);
   Vector e1 = Point(p1x, p1y, p1z) - p0, e2 = Point(p2x, p2y, p2z) - p0;
   Vector pv = r.direction.cross(e2);
-  float det = e1.dot(pv);
-  if (det == 0.0f)
+  real det = e1.dot(pv);
+  if (det == real(0))
     return false;
-  float inverseDet = 1.0f / det;
+  real inverseDet = real(1) / det;
   Vector tv = r.origin - p0;
-  float u = tv.dot(pv) * inverseDet;
-  if (u < 0.0f || u > 1.0f)
+  real u = tv.dot(pv) * inverseDet;
+  if (u < real(0) || u > real(1))
     return false;
   Vector qv = tv.cross(e1);
-  float v = r.direction.dot(qv) * inverseDet;
-  if (v < 0.0f || u + v > 1.0f)
+  real v = r.direction.dot(qv) * inverseDet;
+  if (v < real(0) || u + v > real(1))
     return false;
-  float t = e2.dot(qv) * inverseDet;
+  real t = e2.dot(qv) * inverseDet;
   if (!(t > tMin && t < tMax))
     return false;
   hit.t = t;
@@ -151,7 +154,7 @@ intersectTrianglePermuted(const TriangleRay &r, float p0x, float p0y, float p0z,
 // The same for a triangle given by its corners.
 TRAX_ALWAYS_INLINE bool intersectTriangle(const TriangleRay &r, const Point &p0,
                                           const Point &p1, const Point &p2,
-                                          float tMin, float tMax,
+                                          real tMin, real tMax,
                                           TriangleHit &hit) {
   return intersectTrianglePermuted(r, p0.x, p0.y, p0.z, p1.x, p1.y, p1.z, p2.x,
                                    p2.y, p2.z, tMin, tMax, hit);
@@ -173,7 +176,7 @@ TRAX_ALWAYS_INLINE Point offsetRayOrigin(const Point &p, const Vector &n) {
 struct Formulas {
   using BoxRay = textbook::BoxRay;
   using TriangleRay = textbook::TriangleRay;
-  static constexpr float cullScale = 1.0f;
+  static constexpr real cullScale = real(1);
   template <class... Args> static bool box(Args &&...args) {
     return textbook::intersectBox(static_cast<Args &&>(args)...);
   }
