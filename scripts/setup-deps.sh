@@ -30,3 +30,7 @@ fi
 if ! python3 -c 'import lit' 2>/dev/null && [ ! -f /usr/lib/llvm-19/build/utils/lit/lit.py ]; then
   python3 -m pip install --quiet lit
 fi
+# The accuracy sweep (bench/accuracy): NVIDIA's FLIP image metric (brings numpy) and matplotlib.
+if ! python3 -c 'import flip_evaluator, matplotlib' 2>/dev/null; then
+  python3 -m pip install --quiet flip-evaluator matplotlib
+fi
