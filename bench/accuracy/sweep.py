@@ -39,6 +39,9 @@ CORNELL = ["--model", "../cornell/cornell.obj", "--view-file", "../cornell/corne
 # The chip every point runs on (32 threads), and the host run's shape.
 CHIP = ["--tms", "4", "--tps", "8"]
 HOST_CHIP = ["--tms", "1", "--tps", "2"]
+# The path tracer's converged reference (double, all 64 Hammersley points, deep paths): what
+# fewer samples or shorter paths cost, beside the float-against-double error.
+CONVERGED_SPP, CONVERGED_DEPTH = 64, 8
 
 
 @dataclasses.dataclass(frozen=True)
@@ -186,7 +189,7 @@ class Runner:
 COLUMNS = ["sample", "point", "opt", "flags", "variant", "offset", "config", "width", "height",
            "spp", "depth", "status", "instructions", "cycles", "frame_ms", "host_seconds",
            "sim_wall_seconds", "rmse", "psnr_db", "max_abs_error", "pixels_off_1_255",
-           "nonfinite", "mean_flip", "pareto"]
+           "nonfinite", "mean_flip", "rmse_converged", "psnr_converged_db", "pareto"]
 SIM_COLUMNS = ["sample", "instructions", "cycles", "functional_host_seconds",
                "timing_host_seconds", "timing_over_functional"]
 
@@ -202,6 +205,10 @@ def measure(runner, sample, point, with_flip):
         stats, image, wall = runner.simulate(sample, point, program)
         reference = runner.reference(sample, spp, depth)
         row.update(metrics.all_metrics(reference, image, with_flip))
+        if sample.path_traced:
+            converged = runner.reference(sample, CONVERGED_SPP, CONVERGED_DEPTH)
+            row.update(rmse_converged=metrics.rmse(converged, image),
+                       psnr_converged_db=metrics.psnr(converged, image))
         row.update(status="ok", instructions=stats["instructions"], cycles=stats["cycles"],
                    frame_ms=1e3 * stats["frame_seconds"], host_seconds=stats["host"]["seconds"],
                    sim_wall_seconds=wall)
@@ -231,12 +238,19 @@ def plot(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    samples = list(dict.fromkeys(r["sample"] for r in rows))
-    columns = min(2, len(samples))
-    lines = math.ceil(len(samples) / columns)
+    # One panel per sample (error against the same-settings double reference), and one for
+    # the path tracer against its converged reference.
+    panels = [(name, "rmse") for name in dict.fromkeys(r["sample"] for r in rows)]
+    panels += [(name, "rmse_converged") for name in
+               dict.fromkeys(r["sample"] for r in rows if r.get("rmse_converged") is not None)]
+    columns = min(2, len(panels))
+    lines = math.ceil(len(panels) / columns)
     fig, axes = plt.subplots(lines, columns, figsize=(7 * columns, 4.8 * lines), squeeze=False)
-    for ax, name in zip(axes.flat, samples):
-        ok = [r for r in rows if r["sample"] == name and r["status"] == "ok"]
+    for ax, (name, key) in zip(axes.flat, panels):
+        ok = [dict(r, rmse=r[key], pareto=r["pareto"] if key == "rmse" else "")
+              for r in rows if r["sample"] == name and r["status"] == "ok"]
+        if key != "rmse":
+            mark_pareto(ok)
         # RMSE 0 (bit-identical to the reference) cannot go on a log axis: draw it at the
         # floor, labelled.
         positive = [r["rmse"] for r in ok if r["rmse"] > 0]
@@ -251,14 +265,17 @@ def plot(rows, path):
         for r in ok:
             ax.annotate(r["point"], (r["frame_ms"], y(r)), fontsize=6, xytext=(3, 3),
                         textcoords="offset points")
-        ax.axhline(1e-3, color="grey", ls=":", lw=1, label="60 dB (RMSE 1e-3)")
+        if key == "rmse":
+            ax.axhline(1e-3, color="grey", ls=":", lw=1, label="60 dB (RMSE 1e-3)")
         ax.set_yscale("log")
         ax.set_xlabel("frame time at the clock (ms)")
-        ax.set_ylabel("RMSE against the double reference")
+        converged = f"converged ({CONVERGED_SPP} spp, depth {CONVERGED_DEPTH}) " \
+            if key != "rmse" else ""
+        ax.set_ylabel(f"RMSE against the {converged}double reference")
         size = f"{ok[0]['width']}x{ok[0]['height']}" if ok else ""
-        ax.set_title(f"{name} {size}")
+        ax.set_title(f"{name} {size}" + (" (converged reference)" if converged else ""))
         ax.legend(fontsize=7)
-    for ax in list(axes.flat)[len(samples):]:
+    for ax in list(axes.flat)[len(panels):]:
         ax.axis("off")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
