@@ -22,7 +22,7 @@ endif()
 # The functional simulator: loader, decoder, interpreters, machine; and the program builder.
 add_library(trax_sim STATIC
   sim/Program.cpp sim/FloatOps.cpp sim/Interpreter.cpp sim/Step.cpp sim/Machine.cpp
-  sim/ProgramBuilder.cpp sim/DemoPrograms.cpp)
+  sim/ProgramBuilder.cpp sim/DemoPrograms.cpp sim/HostMemory.cpp)
 target_include_directories(trax_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
 target_link_libraries(trax_sim PUBLIC trax_isa trax_format trax_memory Threads::Threads)
 

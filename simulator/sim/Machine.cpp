@@ -120,7 +120,7 @@ void finishImage(MemoryImage &image, uint64_t globalWords) {
 }
 
 Machine::Machine(const Program &program, const ChipConfig &config,
-                 const MemoryImage &image)
+                 const MemoryImage &image, const std::vector<HostMemoryPart> &modelParts)
     : program_(program), config_(config) {
   const ChipConfig &c = config_;
   if (c.tms == 0 || c.tps == 0)
@@ -155,6 +155,9 @@ Machine::Machine(const Program &program, const ChipConfig &config,
                       "-word memory image (or exceeds 2^32 words)");
   if (c.quantum == 0)
     throw ConfigError("the quantum must be at least 1");
+  std::vector<HostMemoryPart> parts = chipMemoryParts(c);
+  parts.insert(parts.end(), modelParts.begin(), modelParts.end());
+  checkHostMemory(c, parts);
 
   code_ = decodeProgram(program, c.fma);
   globalMemory_ = std::make_unique<Mapping>(c.globalWords * 4);

@@ -29,6 +29,10 @@ void addOptions(CLI::App &app, Options &o) {
   app.add_option("--mem-size", o.chip.globalWords,
                  "global memory capacity in words")
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 32));
+  app.add_option("--host-memory", o.chip.hostMemory,
+                 "host memory the simulated memories may take, e.g. 8GiB (default: the "
+                 "host's physical memory or cgroup limit)")
+      ->transform(CLI::AsSizeValue(false));
   app.add_option("--seed", o.chip.seed,
                  "seed of every thread's rand generator");
   app.add_flag("--fma", o.chip.fma,

@@ -29,6 +29,8 @@ int run(const simtool::Options &o) {
   sim::Program program = sim::loadProgramFile(o.program);
   if (o.disassemble)
     return disassemble(program);
+  // Before the memory image is built: it is as large as the scene and frame buffer.
+  sim::checkHostMemory(o.chip, sim::chipMemoryParts(o.chip));
   MemoryImage image;
   sim::addFrameBuffer(image, o.width, o.height, o.chip.tms, o.chip.globalWords);
   for (const auto &part : o.imageParts)

@@ -4,6 +4,7 @@
 
 #include "trax/MemoryImage.h"
 #include "trax/isa/Isa.h"
+#include "trax/sim/HostMemory.h"
 #include "trax/sim/Program.h"
 #include "trax/sim/Thread.h"
 
@@ -38,6 +39,7 @@ struct ChipConfig {
   unsigned hostThreads = 0;      // 0: std::thread::hardware_concurrency()
   uint64_t globalWords =
       536870912; // simtrax's MEMORY capacity (2 GiB), mapped lazily
+  uint64_t hostMemory = 0; // bytes the simulated memories may take (0: the host's memory)
 };
 
 // Where a thread stands when a deadlock is reported.
@@ -92,9 +94,10 @@ using OutputSink = std::function<void(std::string_view)>;
 
 class Machine {
 public:
-  // Throws ConfigError when the chip cannot hold or run the program.
+  // Throws ConfigError when the chip cannot hold or run the program, or when its
+  // memories and `modelParts` (a timing model's tables) would not fit the host's memory.
   Machine(const Program &program, const ChipConfig &config,
-          const MemoryImage &image);
+          const MemoryImage &image, const std::vector<HostMemoryPart> &modelParts = {});
   ~Machine();
   Machine(const Machine &) = delete;
   Machine &operator=(const Machine &) = delete;
