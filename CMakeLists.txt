@@ -57,8 +57,15 @@ add_library(trax_isa_headers INTERFACE)
 target_include_directories(trax_isa_headers INTERFACE ${TRAX_GENERATED_DIR})
 add_dependencies(trax_isa_headers trax_isa_gen)
 
+# The benchmarks are run by hand; the sanitizer build (scripts/sanitize.sh) leaves them out
+# to keep CI within its time.
+option(TRAX_BENCHMARKS "Build the benchmarks in bench/" ON)
+
 # Components; each directory owns its targets and its tests.
 foreach(dir simulator compiler runtime cmake samples tests bench fuzz)
+  if(dir STREQUAL "bench" AND NOT TRAX_BENCHMARKS)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
