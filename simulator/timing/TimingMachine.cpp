@@ -92,13 +92,15 @@ struct WaitFor {
 
 struct MemRequest {
   uint64_t arrival; // cycle it reaches the L2 (or memory)
-  uint32_t tm, tp, seq;
+  uint64_t issued;  // cycle of the ldg / stg
+  uint32_t tm, tp;
+  uint32_t seq; // the TM's request number (issue order)
   uint32_t line;
   bool store;
 };
 
 struct Waiter {
-  uint32_t request; // index into the TM's requests of this epoch
+  uint32_t request; // the TM's request number
   uint32_t tp;
   uint8_t rd;
 };
@@ -135,10 +137,17 @@ struct Tm {
   std::vector<uint32_t> l1BankLine; // line + 1 read by each bank this cycle
   std::vector<uint8_t> fetchUsed;   // per icache bank, this cycle
   std::array<uint32_t, NumUnits> unitUsed{};
-  std::vector<MemRequest> requests; // this epoch's, in issue order
-  std::vector<uint64_t> requestReady;
+  // Shared-resource requests not resolved yet, in issue order (numbered from
+  // firstRequest), the registers waiting for them and the sync requests.
+  std::vector<MemRequest> requests;
+  uint32_t firstRequest = 0, nextRequest = 0;
+  std::vector<uint64_t> requestReady; // of the requests being resolved
   std::vector<Waiter> waiters;
   std::vector<SyncRequest> syncs;
+  // Every cycle before `reached` is simulated; this round may simulate up to
+  // `limit`, which a waited-for request at cycle c lowers to c + lookahead.
+  uint64_t reached = 0, limit = 0;
+  uint32_t blockedOnOthers = 0; // TPs at a barrier or waiting for a semaphore
   bool hasOutput = false;
   bool faulted = false;
   uint64_t lastDone = 0;
@@ -198,26 +207,6 @@ inline uint64_t nextFiled(const Tm &tm, uint64_t now) {
   return next;
 }
 
-// The timing model's tables that grow with the configuration, for the host-memory check
-// that runs before anything is allocated (docs/reliability.md "Resource limits").
-std::vector<sim::HostMemoryPart> timingTableParts(const sim::ChipConfig &chip,
-                                                  const TimingConfig &c) {
-  const uint64_t line = sizeof(CacheTags::Line);
-  const uint64_t threads = uint64_t(chip.tms) * chip.tps;
-  std::vector<sim::HostMemoryPart> parts;
-  if (c.l1.enabled)
-    parts.push_back({"L1 tags (--tms " + std::to_string(chip.tms) + " x " +
-                         std::to_string(c.l1.lines()) + " lines of the configuration's L1)",
-                     chip.tms * uint64_t(c.l1.lines()) * line});
-  if (c.l2.enabled)
-    parts.push_back({"L2 tags (--num-l2s " + std::to_string(chip.numL2s) + " x " +
-                         std::to_string(c.l2.lines()) + " lines of the configuration's L2)",
-                     chip.numL2s * uint64_t(c.l2.lines()) * line});
-  parts.push_back({"timing thread states (" + std::to_string(threads) + " threads)",
-                   threads * (sizeof(ThreadState) + sizeof(Tp) + sizeof(WaitFor) + 8)});
-  return parts;
-}
-
 } // namespace
 
 struct TimingMachine::Impl {
@@ -228,7 +217,7 @@ struct TimingMachine::Impl {
 
   // Profiled: the copy that feeds the PcProfile and the observer (when off,
   // the accounting is compiled out).
-  template <bool Profiled> void runTm(Tm &tm, uint64_t start, uint64_t end);
+  template <bool Profiled> void runTm(Tm &tm);
   // Both return what the TP's issue filled for this cycle.
   template <bool Profiled>
   inline Filled attempt(Tm &tm, uint32_t p, uint64_t now);
@@ -237,9 +226,15 @@ struct TimingMachine::Impl {
   // Ends tp's stall at `now`; `row` (may be null) is the profile entry of the
   // instruction it was waiting to issue.
   void charge(Tp &tp, uint64_t now, TmStats &s, PcCounters *row);
-  void resolveMemory(uint64_t epochEnd);
-  void resolveSync(std::optional<sim::FaultReport> &fault);
+  // The serial phase: the requests issued before `horizon` (every TM has
+  // simulated every cycle before it), in (cycle, TM, TP, issue) order.
+  void resolveMemory(uint64_t horizon);
+  void resolveSync(uint64_t horizon, std::optional<sim::FaultReport> &fault);
   void finishThread(Tm &tm, uint32_t p, uint64_t cycle);
+  // Every thread's pc and state, for reports that name where all threads are.
+  std::vector<sim::ThreadPlace> threadPlaces() const;
+  // --max-cycles: the lowest thread that has not finished, and every thread.
+  sim::FaultReport cycleLimitReport(uint64_t limit) const;
   sim::FaultReport report(const ThreadState &t, sim::FaultKind kind,
                           uint32_t address, const std::string &detail) const;
 
@@ -270,6 +265,7 @@ struct TimingMachine::Impl {
   uint32_t doneThreads_ = 0;
   uint32_t log2LineWords_ = 4;
   uint32_t fetchesPerBank_ = 1;
+  uint32_t lookahead_ = 1; // TimingConfig::minimumSharedLatency()
   std::array<uint32_t, NumUnits>
       unitCount_{}; // pooled units per TM; unlimited for the others
   std::vector<MemRequest> memoryBatch_; // the serial phase's buffers, reused
@@ -281,7 +277,7 @@ TimingMachine::Impl::Impl(const sim::Program &program,
                           const sim::ChipConfig &chip,
                           const TimingConfig &config, const MemoryImage &image)
     : program_(program), chip_(chip), config_(config),
-      functional_(program, chip, image, timingTableParts(chip, config)) {
+      functional_(program, chip, image) {
   config_.validate();
   ctx_ = functional_.context();
   const uint32_t n = functional_.numThreads();
@@ -325,6 +321,7 @@ TimingMachine::Impl::Impl(const sim::Program &program,
   }
 
   fetchesPerBank_ = config_.icache.fetchesPerBank;
+  lookahead_ = config_.minimumSharedLatency();
   for (unsigned u = 0; u < NumUnits; ++u)
     unitCount_[u] = config_.units[u].count;
   log2LineWords_ =
@@ -513,6 +510,7 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     tp.stallSince = now + 1;
     wake = Never;
     tm.syncs.push_back({now, tm.index, p});
+    tm.limit = std::min(tm.limit, now + lookahead_);
     return filled;
   case StepResult::Halt:
     t.status = ThreadStatus::Halted;
@@ -554,9 +552,9 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
         uint64_t(t.regs[d.rs1] + static_cast<uint32_t>(d.imm)) >>
         log2LineWords_);
     ++s.l1.stores;
-    tm.requests.push_back(
-        {now + (config_.l1.enabled ? config_.l1.latency : 0u), tm.index, p,
-         static_cast<uint32_t>(tm.requests.size()), storeLine, true});
+    tm.requests.push_back({now + (config_.l1.enabled ? config_.l1.latency : 0u),
+                           now, tm.index, p, tm.nextRequest++, storeLine,
+                           true}); // nobody waits for a store
     break;
   }
   case Kind::LoadGlobal: {
@@ -567,12 +565,11 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
       line = static_cast<uint32_t>(
           uint64_t(t.regs[d.rs1] + static_cast<uint32_t>(d.imm)) >>
           log2LineWords_);
-      tm.waiters.push_back(
-          {static_cast<uint32_t>(tm.requests.size()), p, ti.rd});
-      tm.requests.push_back({now, tm.index, p,
-                             static_cast<uint32_t>(tm.requests.size()), line,
-                             false});
+      tm.waiters.push_back({tm.nextRequest, p, ti.rd});
+      tm.requests.push_back(
+          {now, now, tm.index, p, tm.nextRequest++, line, false});
       tp.ready[ti.rd] = Never;
+      tm.limit = std::min(tm.limit, now + lookahead_);
       return filled;
     }
     ++s.l1.accesses;
@@ -592,11 +589,12 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
       }
     } else {
       ++s.l1.misses;
-      const uint32_t id = static_cast<uint32_t>(tm.requests.size());
-      tm.requests.push_back({hitReady, tm.index, p, id, line, false});
+      const uint32_t id = tm.nextRequest++;
+      tm.requests.push_back({hitReady, now, tm.index, p, id, line, false});
       tm.waiters.push_back({id, p, ti.rd});
       CacheTags::fill(slot, line, NotYetKnown, id);
       tp.ready[ti.rd] = Never;
+      tm.limit = std::min(tm.limit, now + lookahead_);
     }
     return filled;
   }
@@ -645,12 +643,12 @@ inline Filled TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
   return filled;
 }
 
-// Simulates cycles [start, end) of one TM. Only this TM's state is touched.
-template <bool Profiled>
-void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
+// Simulates cycles [tm.reached, tm.limit) of one TM (its own requests may
+// lower the limit on the way). Only this TM's state is touched.
+template <bool Profiled> void TimingMachine::Impl::runTm(Tm &tm) {
   const uint32_t n = static_cast<uint32_t>(tm.tps.size());
-  uint64_t now = std::max(start, tm.nextWake);
-  while (now < end) {
+  uint64_t now = std::max(tm.reached, tm.nextWake);
+  while (now < tm.limit) {
     tm.unitUsed.fill(0);
     std::fill(tm.fetchUsed.begin(), tm.fetchUsed.end(), 0);
     std::fill(tm.l1BankLine.begin(), tm.l1BankLine.end(), 0);
@@ -705,19 +703,26 @@ void TimingMachine::Impl::runTm(Tm &tm, uint64_t start, uint64_t end) {
     now = next;
   }
   tm.nextWake = now;
+  tm.reached = tm.limit;
   if (tm.wheel)
-    advanceWheel(
-        tm, end); // the serial phase files wake-ups at or after the epoch's end
+    advanceWheel(tm, tm.limit); // the serial phase files wake-ups from here on
 }
 
-// The serial phase, part 1: this epoch's L1 misses and stores reach the L2s and
-// DRAM in (cycle, TM, TP, issue) order; every waiting register learns when its
-// data arrive.
-void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
+// The serial phase, part 1: the L1 misses and stores issued before `horizon`
+// reach the L2s and DRAM in (cycle, TM, TP, issue) order; every waiting
+// register learns when its data arrive. Requests issued later wait for a later
+// round: they arrive later than all of these, so the order is the same as
+// resolving everything at once.
+void TimingMachine::Impl::resolveMemory(uint64_t horizon) {
   std::vector<MemRequest> &all = memoryBatch_;
   all.clear();
-  for (Tm &tm : tms_)
-    all.insert(all.end(), tm.requests.begin(), tm.requests.end());
+  for (Tm &tm : tms_) {
+    size_t k = 0;
+    while (k < tm.requests.size() && tm.requests[k].issued < horizon)
+      ++k;
+    all.insert(all.end(), tm.requests.begin(), tm.requests.begin() + k);
+    tm.requestReady.assign(k, Never);
+  }
   if (all.empty())
     return;
   std::sort(all.begin(), all.end(),
@@ -728,8 +733,6 @@ void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
                 return a.tm < b.tm;
               return a.seq < b.seq;
             });
-  for (Tm &tm : tms_)
-    tm.requestReady.assign(tm.requests.size(), Never);
   const CacheConfig &c2 = config_.l2;
   for (const MemRequest &q : all) {
     const uint32_t l2 = q.tm / tmsPerL2_;
@@ -765,20 +768,32 @@ void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
     } else {
       ready = dram_->read(q.line, q.arrival);
     }
-    tms_[q.tm].requestReady[q.seq] = std::max(ready, epochEnd);
+    Tm &tm = tms_[q.tm];
+    // The lookahead makes ready >= the TM's limit; max() only guards it.
+    tm.requestReady[q.seq - tm.firstRequest] = std::max(ready, tm.reached);
   }
   for (Tm &tm : tms_) {
-    for (const MemRequest &q : tm.requests) {
+    const size_t resolved = tm.requestReady.size();
+    if (!resolved)
+      continue;
+    for (size_t k = 0; k < resolved; ++k) {
+      const MemRequest &q = tm.requests[k];
       if (q.store)
         continue;
       CacheTags::Line &slot = tm.l1.slot(q.line);
       if (config_.l1.enabled && CacheTags::holds(slot, q.line) &&
           slot.ready == NotYetKnown && slot.request == q.seq)
-        slot.ready = tm.requestReady[q.seq];
+        slot.ready = tm.requestReady[k];
     }
+    const uint32_t end = tm.firstRequest + static_cast<uint32_t>(resolved);
+    size_t kept = 0;
     for (const Waiter &w : tm.waiters) {
+      if (w.request - tm.firstRequest >= resolved) { // issued later
+        tm.waiters[kept++] = w;
+        continue;
+      }
       Tp &tp = tm.tps[w.tp];
-      const uint64_t ready = tm.requestReady[w.request];
+      const uint64_t ready = tm.requestReady[w.request - tm.firstRequest];
       tp.ready[w.rd] = ready;
       if (tm.wake[w.tp] == Never && !tp.done && tp.stall != Stall::Sync) {
         tm.wake[w.tp] = ready;
@@ -786,20 +801,26 @@ void TimingMachine::Impl::resolveMemory(uint64_t epochEnd) {
         tm.nextWake = std::min(tm.nextWake, ready);
       }
     }
-    tm.requests.clear();
-    tm.waiters.clear();
+    tm.waiters.resize(kept);
+    tm.requests.erase(tm.requests.begin(), tm.requests.begin() + resolved);
+    tm.firstRequest = end;
+    tm.requestReady.clear();
   }
 }
 
 // The serial phase, part 2: atomics, semaphores and barriers in (cycle, TM, TP)
 // order, through step()'s resolve mode (the same global-register semantics as
 // the functional simulator).
-void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
+void TimingMachine::Impl::resolveSync(uint64_t horizon,
+                                      std::optional<sim::FaultReport> &fault) {
   std::vector<SyncRequest> &all = syncBatch_;
   all.clear();
   for (Tm &tm : tms_) {
-    all.insert(all.end(), tm.syncs.begin(), tm.syncs.end());
-    tm.syncs.clear();
+    size_t k = 0;
+    while (k < tm.syncs.size() && tm.syncs[k].cycle < horizon)
+      ++k;
+    all.insert(all.end(), tm.syncs.begin(), tm.syncs.begin() + k);
+    tm.syncs.erase(tm.syncs.begin(), tm.syncs.begin() + k);
   }
   std::sort(all.begin(), all.end(),
             [](const SyncRequest &a, const SyncRequest &b) {
@@ -834,6 +855,7 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
       break;
     case StepResult::BarrierWait:
       t.status = ThreadStatus::BarrierWait;
+      ++tm.blockedOnOthers;
       atBarrier_.push_back({q.tm, q.tp});
       barrierLastArrival_ = std::max(barrierLastArrival_, q.cycle);
       break;
@@ -848,6 +870,7 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
         resume(q.tm, q.tp, serve + lat);
       } else {
         t.status = ThreadStatus::SemaphoreWait;
+        ++tm.blockedOnOthers;
         sem.waiters.push_back({q.tm, q.tp});
       }
       break;
@@ -873,6 +896,7 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
         ThreadState &w = *tms_[wm].tps[wp].t;
         ++w.pc;
         w.status = ThreadStatus::Runnable;
+        --tms_[wm].blockedOnOthers;
         resume(wm, wp, serve + lat);
       } else {
         sem.held = false;
@@ -890,20 +914,54 @@ void TimingMachine::Impl::resolveSync(std::optional<sim::FaultReport> &fault) {
       break;
     }
   }
-  // A barrier opens when every thread that has not halted waits at it.
-  if (!atBarrier_.empty() &&
-      atBarrier_.size() + doneThreads_ == threads_.size()) {
+  // A barrier opens when every thread waits at it (docs/isa.md: a thread that
+  // has halted never arrives, so then the run ends in a deadlock report).
+  if (!atBarrier_.empty() && atBarrier_.size() == threads_.size()) {
     const uint64_t release = barrierLastArrival_ + config_.barrierLatency;
     ++barriers_;
     for (auto [m, p] : atBarrier_) {
       ThreadState &t = *tms_[m].tps[p].t;
       ++t.pc;
       t.status = ThreadStatus::Runnable;
+      --tms_[m].blockedOnOthers;
       resume(m, p, release);
     }
     atBarrier_.clear();
     barrierLastArrival_ = 0;
   }
+}
+
+sim::FaultReport TimingMachine::Impl::cycleLimitReport(uint64_t limit) const {
+  uint32_t running = 0, barrier = 0, sem = 0, halted = 0;
+  const ThreadState *first = nullptr;
+  for (const ThreadState &t : threads_) {
+    barrier += t.status == ThreadStatus::BarrierWait;
+    sem += t.status == ThreadStatus::SemaphoreWait;
+    halted += t.status == ThreadStatus::Halted;
+    if (t.status != ThreadStatus::Halted && t.status != ThreadStatus::Faulted) {
+      running += t.status != ThreadStatus::BarrierWait &&
+                 t.status != ThreadStatus::SemaphoreWait;
+      if (!first)
+        first = &t;
+    }
+  }
+  sim::FaultReport r =
+      report(first ? *first : threads_.front(), sim::FaultKind::CycleLimit, 0,
+             "the run reached cycle " + std::to_string(limit) + ": " +
+                 std::to_string(running) + " threads still run, " +
+                 std::to_string(barrier) + " wait at a barrier, " +
+                 std::to_string(sem) + " wait for a semaphore, " +
+                 std::to_string(halted) + " have halted");
+  r.threadPlaces = threadPlaces();
+  return r;
+}
+
+std::vector<sim::ThreadPlace> TimingMachine::Impl::threadPlaces() const {
+  std::vector<sim::ThreadPlace> places;
+  places.reserve(threads_.size());
+  for (const ThreadState &t : threads_)
+    places.push_back({t.id, program_.textBase + 4 * t.pc, t.status});
+  return places;
 }
 
 sim::FaultReport TimingMachine::Impl::report(const ThreadState &t,
@@ -968,7 +1026,7 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink,
   workers = std::min<unsigned>(workers, static_cast<unsigned>(tms_.size()));
   EpochPool pool(workers);
   std::vector<uint32_t> active;
-  uint64_t epochStart = 0, epochEnd = 0, epochs = 0;
+  uint64_t rounds = 0;
   observer_ = options.observer;
   const bool profiled = options.profile || options.observer;
   if (options.profile)
@@ -979,33 +1037,85 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink,
                      static_cast<uint32_t>(threads_.size()));
   const std::function<void(uint32_t)> runActive = [&](uint32_t k) {
     if (profiled)
-      runTm<true>(tms_[active[k]], epochStart, epochEnd);
+      runTm<true>(tms_[active[k]]);
     else
-      runTm<false>(tms_[active[k]], epochStart, epochEnd);
+      runTm<false>(tms_[active[k]]);
   };
   auto lastProgress = startTime;
   bool stopped = false;
 
+  // Rounds (docs/timing.md "Determinism and host threads"): resolve every
+  // request issued before the horizon, then let each TM run ahead until it
+  // could need the result of one of its own unresolved requests (issued in c:
+  // not before c + lookahead), or of another TM's action (a TM with threads at
+  // a barrier or a semaphore: horizon + lookahead), or MaxRoundCycles.
+  constexpr uint64_t MaxRoundCycles = 256;
   for (;;) {
-    uint64_t first = Never;
-    for (const Tm &tm : tms_)
-      first = std::min(first, tm.nextWake);
-    if (first == Never)
+    // Every request issued before `horizon` is known: a TM has simulated the
+    // cycles before `reached`, and one with nothing unresolved and nobody
+    // waiting for others issues nothing before its next wake-up.
+    uint64_t horizon = Never;
+    for (const Tm &tm : tms_) {
+      uint64_t known;
+      if (!tm.requests.empty() || !tm.syncs.empty())
+        known = tm.reached;
+      else if (tm.blockedOnOthers)
+        known = tm.nextWake == Never ? Never : tm.reached;
+      else
+        known = std::max(tm.reached, tm.nextWake);
+      horizon = std::min(horizon, known);
+    }
+    if (horizon == Never)
       break; // every thread is done, or waits for something that cannot happen
-    if (options.stopCycle && first >= options.stopCycle) {
+    std::optional<sim::FaultReport> fault;
+    uint32_t done = 0;
+    for (const Tm &tm : tms_)
+      done += tm.doneCount;
+    doneThreads_ = done;
+    resolveMemory(horizon);
+    resolveSync(horizon, fault);
+    if (fault) {
+      result.fault = fault;
+      break;
+    }
+    uint32_t finished = 0; // after this resolution
+    for (const Tm &tm : tms_)
+      finished += tm.doneCount;
+    const bool unfinished = finished < threads_.size();
+    if (unfinished && options.stopCycle && horizon >= options.stopCycle) {
       stopped = true;
       break;
     }
-    epochStart = first;
-    epochEnd = first + lookahead;
+    if (unfinished && options.maxCycles && horizon >= options.maxCycles) {
+      result.fault = cycleLimitReport(options.maxCycles);
+      break;
+    }
+    uint64_t cap = horizon + MaxRoundCycles;
+    if (options.stopCycle)
+      cap = std::min(cap, options.stopCycle);
+    if (options.maxCycles)
+      cap = std::min(cap, options.maxCycles);
     active.clear();
-    for (const Tm &tm : tms_)
-      if (tm.nextWake < epochEnd)
+    for (Tm &tm : tms_) {
+      uint64_t limit = cap;
+      for (const MemRequest &q : tm.requests)
+        if (!q.store) {
+          limit = std::min(limit, q.issued + lookahead);
+          break;
+        }
+      if (!tm.syncs.empty())
+        limit = std::min(limit, tm.syncs.front().cycle + lookahead);
+      if (tm.blockedOnOthers)
+        limit = std::min(limit, horizon + lookahead);
+      tm.limit = std::max(limit, tm.reached);
+      if (std::max(tm.reached, tm.nextWake) < tm.limit)
         active.push_back(tm.index);
+      else
+        tm.reached = tm.limit; // nothing happens in it before the limit
+    }
     pool.run(static_cast<uint32_t>(active.size()), runActive);
-    ++epochs;
+    ++rounds;
 
-    std::optional<sim::FaultReport> fault;
     for (Tm &tm : tms_) {
       if (!tm.faulted)
         continue;
@@ -1013,14 +1123,6 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink,
         if (tp.done && tp.t->status == ThreadStatus::Faulted && !fault)
           fault = report(*tp.t, tp.t->faultKind, tp.t->faultAddress,
                          tp.t->faultDetail);
-    }
-    uint32_t done = 0;
-    for (const Tm &tm : tms_)
-      done += tm.doneCount;
-    doneThreads_ = done;
-    if (!fault) {
-      resolveMemory(epochEnd);
-      resolveSync(fault);
     }
     for (Tm &tm : tms_) {
       if (!tm.hasOutput)
@@ -1036,29 +1138,38 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink,
       result.fault = fault;
       break;
     }
-    if (options.progress && (epochs & 1023) == 0) {
+    if (options.progress && (rounds & 1023) == 0) {
       auto now = std::chrono::steady_clock::now();
       if (now - lastProgress > std::chrono::milliseconds(200)) {
         lastProgress = now;
         uint64_t instructions = 0;
         for (const Tm &tm : tms_)
           instructions += tm.stats.issued;
-        options.progress(epochEnd, instructions);
+        options.progress(horizon, instructions);
       }
     }
+  }
+  {
+    uint32_t done = 0;
+    for (const Tm &tm : tms_)
+      done += tm.doneCount;
+    doneThreads_ = done;
   }
 
   uint64_t cycles = 0;
   for (const Tm &tm : tms_)
     cycles = std::max(cycles, tm.lastDone);
-  if (stopped) {
+  if (result.fault && result.fault->kind == sim::FaultKind::CycleLimit) {
+    cycles = std::max(cycles, options.maxCycles);
+  } else if (stopped) {
     cycles = std::max(cycles, options.stopCycle);
   } else if (!result.fault && doneThreads_ != threads_.size()) {
     // Nothing can run any more, yet some threads have not halted.
-    uint32_t barrier = 0, sem = 0;
+    uint32_t barrier = 0, sem = 0, halted = 0;
     for (const ThreadState &t : threads_) {
       barrier += t.status == ThreadStatus::BarrierWait;
       sem += t.status == ThreadStatus::SemaphoreWait;
+      halted += t.status == ThreadStatus::Halted;
     }
     for (const ThreadState &t : threads_)
       if (t.status == ThreadStatus::BarrierWait ||
@@ -1067,8 +1178,9 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink,
             report(t, sim::FaultKind::Deadlock, 0,
                    std::to_string(barrier) + " threads wait at a barrier, " +
                        std::to_string(sem) + " wait for a semaphore, " +
-                       std::to_string(doneThreads_) +
-                       " have finished (a barrier needs every thread)");
+                       std::to_string(halted) +
+                       " have halted (a barrier needs every thread)");
+        result.fault->threadPlaces = threadPlaces();
         break;
       }
   }
@@ -1115,7 +1227,7 @@ TimingResult TimingMachine::Impl::run(const sim::OutputSink &sink,
   s.atomics = atomics_;
   s.atomicQueueCycles = atomicQueue_;
   s.barriers = barriers_;
-  s.epochs = epochs;
+  s.epochs = rounds;
   s.lookahead = lookahead;
   s.stopped = stopped;
   s.hostThreads = workers;

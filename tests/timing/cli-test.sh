@@ -52,5 +52,11 @@ check "configuration file implies --timing" 0 "$sim" "$dir/m.elf" --config-file 
 expect_in "$dir/err" "DRAM (flat latency)"
 check "stop cycle" 0 "$sim" "$dir/m.elf" --timing --stop-cycle 100 --tms 1 --tps 1 --width 4 --height 4
 expect_in "$dir/err" "stopped at --stop-cycle"
+check "cycle limit" 1 "$sim" "$dir/m.elf" --max-cycles 100 --tms 1 --tps 2 --width 4 --height 4
+expect_in "$dir/err" "cycle limit reached (--max-cycles)"
+expect_in "$dir/err" "the run reached cycle 100: 2 threads still run"
+expect_in "$dir/err" "runnable at pc 0x00001018: thread 1"
+check "cycle limit not reached" 0 "$sim" "$dir/m.elf" --max-cycles 100000000 --tms 1 --tps 2 \
+  --width 4 --height 4
 
 exit $fail

@@ -35,6 +35,10 @@ void addTimingOptions(CLI::App &app, TimingCliOptions &o) {
       ->check(CLI::Range(0.001, 1000.0));
   app.add_option("--stop-cycle", o.stopCycle,
                  "timing: stop after this many cycles");
+  app.add_option("--max-cycles", o.maxCycles,
+                 "timing: a run not finished after this many cycles is an "
+                 "error that says where every thread is (exit status 1; "
+                 "implies --timing)");
   app.add_option("--progress", o.progress,
                  "timing: progress bar on stderr: auto (when it is a "
                  "terminal), on, off")
@@ -67,6 +71,7 @@ int runTimingMode(const sim::Program &program, const sim::ChipConfig &chip,
   TimingMachine machine(program, chip, config, image);
   TimingOptions run;
   run.stopCycle = o.stopCycle;
+  run.maxCycles = o.maxCycles;
   run.profile = files.profile;
   run.observer = files.observer;
   const bool showProgress =

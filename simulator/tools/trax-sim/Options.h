@@ -21,6 +21,9 @@ struct Options {
   sim::ChipConfig chip;
   bool disassemble = false;
   bool quiet = false;
+  bool debug = false;      // --debug: the debugger's prompt (docs/debugger.md)
+  std::string debugScript; // --debug-script FILE: its commands (implies --debug)
+  uint32_t debugThread = 0; // --debug-thread N: the thread debugged first
   timing::TimingCliOptions
       timing; // --timing and its options (simulator/timing/cli)
   bool explainLayout =

@@ -25,9 +25,11 @@ struct TimingCliOptions {
   std::optional<uint32_t> numIcaches, icacheBanks;
   std::optional<double> clockGHz;
   uint64_t stopCycle = 0;
+  uint64_t maxCycles = 0;        // 0: none
   std::string progress = "auto"; // auto (when stderr is a terminal), on, off
-  // --timing, or a configuration file (which only the cycle-level mode reads).
-  bool active() const { return enabled || !configFile.empty(); }
+  // --timing, or a configuration file or --max-cycles (which only the
+  // cycle-level mode reads).
+  bool active() const { return enabled || !configFile.empty() || maxCycles; }
 };
 
 // Declares --timing, --config-file, --l1-off, --l2-off, --disable-usimm,

@@ -22,7 +22,10 @@ namespace trax::timing {
 
 struct TimingOptions {
   uint64_t stopCycle =
-      0; // 0: run to the end; else stop at the first epoch at or past it
+      0; // 0: run to the end; else stop after cycle N - 1 (not a fault)
+  // 0: no limit; else a run that has not finished after cycle N - 1 ends with
+  // a sim::FaultKind::CycleLimit report naming every thread's place.
+  uint64_t maxCycles = 0;
   // Called from the simulating thread now and then with the cycle and
   // instructions so far.
   std::function<void(uint64_t cycle, uint64_t instructions)> progress;
