@@ -54,6 +54,11 @@ void addOptions(CLI::App &app, Options &o) {
   app.add_flag("--disassemble", o.disassemble,
                "print the decoded program and exit");
   app.add_flag("-q,--quiet", o.quiet, "no summary on stderr");
+  app.add_flag("--debug", o.debug,
+               "debug one thread at a gdb-like prompt (commands from stdin; docs/debugger.md)");
+  app.add_option("--debug-script", o.debugScript,
+                 "debugger commands from this file instead of stdin (implies --debug)");
+  app.add_option("--debug-thread", o.debugThread, "the thread debugged first (default 0)");
   addSceneOptions(app, o);
   timing::addTimingOptions(app, o.timing);
 }

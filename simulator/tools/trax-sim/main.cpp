@@ -8,6 +8,7 @@
 #include "trax/isa/Disassembler.h"
 #include "trax/scene/SceneMemory.h"
 #include "trax/debuginfo/FaultLocation.h"
+#include "trax/debugger/Run.h"
 #include "trax/sim/Machine.h"
 
 #include <cstdio>
@@ -40,6 +41,9 @@ int run(const simtool::Options &o) {
     scene::explainLayout(image, std::cout);
     return 0;
   }
+  if (o.timing.active() && (o.debug || !o.debugScript.empty()))
+    throw std::runtime_error("--debug runs the functional model; drop --timing (the "
+                             "cycle-level model has no debugger, docs/debugger.md)");
   if (o.timing.active()) {
     timing::TimingRunFiles files{o.program, o.statsFile, o.quiet, nullptr,
                                  o.width * o.height * 3};
@@ -53,6 +57,8 @@ int run(const simtool::Options &o) {
     return timing::runTimingMode(program, o.chip, image, o.timing, files);
   }
   sim::Machine machine(program, o.chip, image);
+  if (o.debug || !o.debugScript.empty())
+    return debugger::runDebugSession(machine, program, o.program, o.debugScript, o.debugThread);
   sim::RunResult result = machine.run([](std::string_view bytes) {
     std::fwrite(bytes.data(), 1, bytes.size(), stdout);
   });
