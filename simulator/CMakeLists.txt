@@ -38,12 +38,16 @@ find_package(nlohmann_json REQUIRED)
 # without OpenCV: use the library directly.
 find_library(TRAX_OIIO_LIBRARY OpenImageIO REQUIRED)
 find_library(TRAX_OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+# The source-level profiler (trax_profile, trax-sim --profile, docs/profiler.md).
+add_subdirectory(profile)
+
 # trax-sim --debug (trax_debugger, docs/debugger.md).
 add_subdirectory(debugger)
 
 add_executable(trax-sim tools/trax-sim/main.cpp tools/trax-sim/Options.cpp
   tools/trax-sim/ImageOutput.cpp tools/trax-sim/Report.cpp tools/trax-sim/SceneCli.cpp)
 target_link_libraries(trax-sim PRIVATE trax_sim trax_debuginfo trax_debugger trax_timing_cli trax_scene nlohmann_json::nlohmann_json ${TRAX_OIIO_LIBRARY} ${TRAX_OIIO_UTIL_LIBRARY})
+target_link_libraries(trax-sim PRIVATE trax_profile)
 
 add_executable(trax-mkdemo tools/trax-mkdemo/main.cpp)
 target_link_libraries(trax-mkdemo PRIVATE trax_sim)

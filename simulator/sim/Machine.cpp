@@ -366,6 +366,15 @@ RunResult Machine::run(const OutputSink &sink, RoundHook *hook) {
   workers = std::min<unsigned>(workers, n);
   std::vector<std::vector<DecodedInsn>> codes(workers,
                                               code_); // counts start at 0
+  // The profiler's observer counts per lane: the worker whose copy of the records `cnt` is.
+  auto laneOf = [&](const DecodedInsn *cnt) {
+    unsigned w = 0;
+    while (w + 1 < workers && codes[w].data() != cnt)
+      ++w;
+    return w;
+  };
+  if (observer_)
+    observer_->begin(workers, n);
   std::vector<uint32_t> runnable;
   runnable.reserve(n);
   std::atomic<uint32_t> next{0};
@@ -376,6 +385,7 @@ RunResult Machine::run(const OutputSink &sink, RoundHook *hook) {
         std::min(config_.quantum, config_.maxInstructions - t.executed);
     StepResult r = !budget ? StepResult::Next
                    : runner ? runner->runHeld(t, budget, cnt)
+                   : observer_ ? runObservedSlice(t, ctx_, budget, cnt, *observer_, laneOf(cnt))
                             : runSlice(t, ctx_, budget, cnt);
     switch (r) {
     case StepResult::Next:

@@ -8,6 +8,14 @@ void addOptions(CLI::App &app, Options &o) {
   app.add_option(
       "-o,--output", o.output,
       "write the frame buffer to this image (PNG, PPM, EXR, ... by extension)");
+  app.add_option("--profile", o.profileFile,
+                 "write a source-level profile: FILE (JSON), FILE.folded (flame-graph "
+                 "stacks), FILE.annotated.txt (docs/profiler.md)")
+      ->check(CLI::Validator(
+          [](std::string &file) {
+            return file.empty() ? std::string("--profile needs a file name") : std::string();
+          },
+          "FILE"));
   app.add_option("--width", o.width, "image width in pixels")
       ->check(CLI::Range(1u, 16384u));
   app.add_option("--height", o.height, "image height in pixels")

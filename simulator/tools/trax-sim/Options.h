@@ -33,6 +33,7 @@ struct Options {
   // from --model etc.).
   std::vector<std::function<void(MemoryImage &, const sim::Program &)>>
       imageParts;
+  std::string profileFile; // --profile FILE: the source-level profile (docs/profiler.md)
 };
 
 // Declares every option on `app`, storing into `options`.

@@ -6,6 +6,8 @@
 #include "Report.h"
 
 #include "trax/isa/Disassembler.h"
+#include "trax/profile/Session.h"
+#include "trax/profile/TimingStalls.h"
 #include "trax/scene/SceneMemory.h"
 #include "trax/debuginfo/FaultLocation.h"
 #include "trax/debugger/Run.h"
@@ -14,6 +16,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 using namespace trax;
 
@@ -30,6 +33,9 @@ int run(const simtool::Options &o) {
   sim::Program program = sim::loadProgramFile(o.program);
   if (o.disassemble)
     return disassemble(program);
+  std::optional<profile::Session> profiler; // before the run: FILE must be writable
+  if (!o.profileFile.empty())
+    profiler.emplace(o.profileFile, o.program, program, o.chip.fma, o.timing.active());
   // Before the memory image is built: it is as large as the scene and frame buffer.
   sim::checkHostMemory(o.chip, sim::chipMemoryParts(o.chip));
   MemoryImage image;
@@ -54,9 +60,19 @@ int run(const simtool::Options &o) {
           rgb[k] = std::bit_cast<float>(words[k]);
         simtool::writeImage(o.output, o.width, o.height, rgb);
       };
-    return timing::runTimingMode(program, o.chip, image, o.timing, files);
+    timing::PcProfile pcProfile;
+    if (profiler) {
+      files.profile = &pcProfile;
+      files.observer = &profiler->observer();
+    }
+    const int status = timing::runTimingMode(program, o.chip, image, o.timing, files);
+    if (profiler)
+      profiler->finish(profile::stallTable(pcProfile), pcProfile.cycles, o.quiet);
+    return status;
   }
   sim::Machine machine(program, o.chip, image);
+  if (profiler)
+    machine.setObserver(&profiler->observer());
   if (o.debug || !o.debugScript.empty())
     return debugger::runDebugSession(machine, program, o.program, o.debugScript, o.debugThread);
   sim::RunResult result = machine.run([](std::string_view bytes) {
@@ -71,6 +87,8 @@ int run(const simtool::Options &o) {
     if (!js)
       throw std::runtime_error(o.statsFile + ": cannot write statistics");
   }
+  if (profiler)
+    profiler->finish({}, 0, o.quiet);
   if (result.fault) {
     std::fprintf(stderr, "trax-sim: %s\n", result.fault->message.c_str());
     std::fputs(debuginfo::faultLocationText(*result.fault,

@@ -5,6 +5,7 @@
 #include "trax/MemoryImage.h"
 #include "trax/isa/Isa.h"
 #include "trax/sim/HostMemory.h"
+#include "trax/sim/InstructionObserver.h"
 #include "trax/sim/Program.h"
 #include "trax/sim/Thread.h"
 
@@ -115,6 +116,10 @@ public:
   uint32_t globalRegister(uint32_t k) const { return globals_.at(k); }
   const ExecContext &context() const { return ctx_; }
   const std::vector<DecodedInsn> &decoded() const { return code_; }
+  // Tells `observer` (the profiler) about every instruction of later run()s; null detaches.
+  // With an observer the threads run one step() at a time (runObservedSlice); without one
+  // the fast interpreter runs as before.
+  void setObserver(InstructionObserver *observer) { observer_ = observer; }
 
 private:
   FaultReport report(const ThreadState &t, FaultKind kind, uint32_t address,
@@ -134,6 +139,7 @@ private:
   struct Mapping;
   std::unique_ptr<Mapping> globalMemory_, localStores_;
   ExecContext ctx_;
+  InstructionObserver *observer_ = nullptr;
 };
 
 // Pre-decodes .text: one record per word, then OpEndOfText, then one
