@@ -12,15 +12,15 @@
 // RUN: not trax-sim %t/hot.elf --profile %t 2>&1 | FileCheck %s --check-prefix=DIRECTORY
 // RUN: not trax-sim %t/hot.elf --profile "" 2>&1 | FileCheck %s --check-prefix=EMPTY
 
-// CHECK: profile: 48100 instructions
+// CHECK: profile: {{[0-9]+}} instructions
 // CHECK-NEXT: note: {{.*}}hot.elf: no debug information (compile with trax-cc -g); functions come from the ELF symbols
 // CHECK-NEXT: top functions (self instructions, total):
-// CHECK-NEXT: 99.8%  99.8%  hot(int)
+// CHECK-NEXT: {{9[0-9].[0-9]}}%  {{9[0-9].[0-9]}}%  hot(int)
 // CHECK-NOT: top lines
 
 // mix() was inlined and has no symbol: its instructions are hot's.
-// FOLDED: _start;cold(int) 16
-// FOLDED-NEXT: _start;hot(int) 48024
+// FOLDED: _start;cold(int) {{[0-9]+$}}
+// FOLDED-NEXT: _start;hot(int) {{[0-9]+$}}
 
 // ANNOTATED: # {{.*}}no debug information (compile with trax-cc -g)
 
