@@ -19,3 +19,9 @@ add_test(NAME accuracy-sweep-smoke
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_smoke.py
     --build ${CMAKE_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
 set_tests_properties(accuracy-sweep-smoke PROPERTIES LABELS accuracy TIMEOUT 300)
+# The 60 dB goal: each ray-tracing sample's default (robust) build against its double
+# reference at the sweep's sizes (about 15 s on a quiet machine: 5 compiles, 4 timing runs).
+add_test(NAME accuracy-goal
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/sweep.py --build ${CMAKE_BINARY_DIR}
+    --goal --no-flip --out ${CMAKE_CURRENT_BINARY_DIR}/goal)
+set_tests_properties(accuracy-goal PROPERTIES LABELS accuracy TIMEOUT 600)

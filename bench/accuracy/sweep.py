@@ -16,6 +16,8 @@ marked).
 
     bench/accuracy/sweep.py --build build            # the full sweep (minutes)
     bench/accuracy/sweep.py --build build --quick    # 3 points of one small sample
+    bench/accuracy/sweep.py --build build --goal     # the default point of every sample:
+                                                     # exit 1 if a PSNR is below 60 dB
 """
 import argparse
 import csv
@@ -39,6 +41,10 @@ CORNELL = ["--model", "../cornell/cornell.obj", "--view-file", "../cornell/corne
 # The chip every point runs on (32 threads), and the host run's shape.
 CHIP = ["--tms", "4", "--tps", "8"]
 HOST_CHIP = ["--tms", "1", "--tps", "2"]
+# The goal (docs/accuracy.md): in robust mode every sample's PSNR against its double
+# reference is at least this.
+GOAL_PSNR_DB = 60.0
+
 # The path tracer's converged reference (double, all 64 Hammersley points, deep paths): what
 # fewer samples or shorter paths cost, beside the float-against-double error.
 CONVERGED_SPP, CONVERGED_DEPTH = 64, 8
@@ -194,7 +200,7 @@ SIM_COLUMNS = ["sample", "instructions", "cycles", "functional_host_seconds",
                "timing_host_seconds", "timing_over_functional"]
 
 
-def measure(runner, sample, point, with_flip):
+def measure(runner, sample, point, with_flip, converged=True):
     spp, depth = point.spp or sample.spp, point.depth or sample.depth
     row = {"sample": sample.name, "point": point.name, "opt": point.opt,
            "flags": " ".join(point.flags), "variant": point.variant, "offset": point.offset,
@@ -205,10 +211,10 @@ def measure(runner, sample, point, with_flip):
         stats, image, wall = runner.simulate(sample, point, program)
         reference = runner.reference(sample, spp, depth)
         row.update(metrics.all_metrics(reference, image, with_flip))
-        if sample.path_traced:
-            converged = runner.reference(sample, CONVERGED_SPP, CONVERGED_DEPTH)
-            row.update(rmse_converged=metrics.rmse(converged, image),
-                       psnr_converged_db=metrics.psnr(converged, image))
+        if sample.path_traced and converged:
+            ideal = runner.reference(sample, CONVERGED_SPP, CONVERGED_DEPTH)
+            row.update(rmse_converged=metrics.rmse(ideal, image),
+                       psnr_converged_db=metrics.psnr(ideal, image))
         row.update(status="ok", instructions=stats["instructions"], cycles=stats["cycles"],
                    frame_ms=1e3 * stats["frame_seconds"], host_seconds=stats["host"]["seconds"],
                    sim_wall_seconds=wall)
@@ -297,6 +303,8 @@ def main():
     parser.add_argument("--out", type=Path, help="output directory (default <build>/bench/accuracy)")
     parser.add_argument("--quick", action="store_true",
                         help="3 points of spheres at 16 x 16 (the ctest smoke test)")
+    parser.add_argument("--goal", action="store_true",
+                        help=f"only the default point of each sample; fail below {GOAL_PSNR_DB} dB")
     parser.add_argument("--samples", nargs="+", help="only these samples")
     parser.add_argument("--no-flip", action="store_true", help="skip mean FLIP")
     parser.add_argument("--trax-sim", type=Path, help="trax-sim to use (default <build>/bin)")
@@ -312,20 +320,20 @@ def main():
         plan = [(dataclasses.replace(RAY_TRACING_SAMPLES[0], width=16, height=16), quick_points())]
     else:
         chosen = [s for s in RAY_TRACING_SAMPLES if not args.samples or s.name in args.samples]
-        plan = [(s, sweep_points(s)) for s in chosen]
+        plan = [(s, [Point("default")] if args.goal else sweep_points(s)) for s in chosen]
 
     start = time.monotonic()
     rows, sim_rows = [], []
     for sample, points in plan:
         for point in points:
-            row = measure(runner, sample, point, not args.no_flip)
+            row = measure(runner, sample, point, not args.no_flip, converged=not args.goal)
             rows.append(row)
             if row["status"] == "ok":
                 print(f"{sample.name:13} {point.name:17} {row['frame_ms']:9.3f} ms  "
                       f"PSNR {row['psnr_db']:7.2f} dB  FLIP {row['mean_flip']:.5f}", flush=True)
         # The simulator itself: the functional run against the cycle-level one.
         default = next(r for r in rows if r["sample"] == sample.name and r["point"] == "default")
-        if default["status"] == "ok":
+        if default["status"] == "ok" and not args.goal:
             program = runner.program(sample, Point("default").compile_flags())
             stats, _, _ = runner.simulate(sample, Point("default"), program, timing=False)
             functional = stats["host_seconds"]  # the functional run's JSON is flat
@@ -344,6 +352,13 @@ def main():
           f"wrote {out / 'accuracy.csv'}, {out / 'simulator.csv'}, {out / 'accuracy.png'}")
     front = [f"{r['sample']}:{r['point']}" for r in rows if r["pareto"] == "yes"]
     print("Pareto front: " + ", ".join(front))
+    if args.goal:
+        missed = [f"{r['sample']} {r['psnr_db']:.2f} dB" for r in rows
+                  if r["status"] == "ok" and r["psnr_db"] < GOAL_PSNR_DB]
+        if missed:
+            print(f"sweep: below the {GOAL_PSNR_DB} dB goal: " + ", ".join(missed))
+            return 1
+        print(f"sweep: every sample meets the {GOAL_PSNR_DB} dB goal")
     return 1 if failed else 0
 
 
