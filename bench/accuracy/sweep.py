@@ -195,7 +195,8 @@ class Runner:
 COLUMNS = ["sample", "point", "opt", "flags", "variant", "offset", "config", "width", "height",
            "spp", "depth", "status", "instructions", "cycles", "frame_ms", "host_seconds",
            "sim_wall_seconds", "rmse", "psnr_db", "max_abs_error", "pixels_off_1_255",
-           "nonfinite", "mean_flip", "rmse_converged", "psnr_converged_db", "pareto"]
+           "nonfinite", "mean_flip", "rmse_converged", "psnr_converged_db", "pareto",
+           "pareto_converged"]
 SIM_COLUMNS = ["sample", "instructions", "cycles", "functional_host_seconds",
                "timing_host_seconds", "timing_over_functional"]
 
@@ -224,18 +225,32 @@ def measure(runner, sample, point, with_flip, converged=True):
     return row
 
 
-def mark_pareto(rows):
+def same_image(row):
+    """Points that render the sample's default image (same scene settings) on the default
+    chip: the compile modes and formula variants, whose front the CSV marks. Chip
+    configurations change only the frame time; samples per pixel and depth change the image
+    itself (their trade-off is the converged panel's)."""
+    return row["config"] == "default" and row["point"] not in ("spp1", "spp16", "depth1",
+                                                                "depth2", "depth5")
+
+
+def mark_pareto(rows, key="rmse", column="pareto", eligible=same_image):
     """A point is on its sample's front when no other point is as fast and as accurate and
-    strictly better in one of the two (frame time, RMSE)."""
+    strictly better in one of the two (frame time, error `key`)."""
     for row in rows:
-        row["pareto"] = ""
-    ok = [r for r in rows if r["status"] == "ok"]
+        row[column] = ""
+    ok = [r for r in rows if r["status"] == "ok" and eligible(r)
+          and isinstance(r.get(key), float) and not math.isnan(r[key])]
     for r in ok:
         dominated = any(o is not r and o["sample"] == r["sample"]
-                        and o["frame_ms"] <= r["frame_ms"] and o["rmse"] <= r["rmse"]
-                        and (o["frame_ms"] < r["frame_ms"] or o["rmse"] < r["rmse"])
+                        and o["frame_ms"] <= r["frame_ms"] and o[key] <= r[key]
+                        and (o["frame_ms"] < r["frame_ms"] or o[key] < r[key])
                         for o in ok)
-        r["pareto"] = "no" if dominated else "yes"
+        r[column] = "no" if dominated else "yes"
+
+
+def default_chip(row):
+    return row["config"] == "default"
 
 
 def plot(rows, path):
@@ -248,23 +263,24 @@ def plot(rows, path):
     # the path tracer against its converged reference.
     panels = [(name, "rmse") for name in dict.fromkeys(r["sample"] for r in rows)]
     panels += [(name, "rmse_converged") for name in
-               dict.fromkeys(r["sample"] for r in rows if r.get("rmse_converged") is not None)]
+               dict.fromkeys(r["sample"] for r in rows
+                             if isinstance(r.get("rmse_converged"), float))]
     columns = min(2, len(panels))
     lines = math.ceil(len(panels) / columns)
     fig, axes = plt.subplots(lines, columns, figsize=(7 * columns, 4.8 * lines), squeeze=False)
     for ax, (name, key) in zip(axes.flat, panels):
-        ok = [dict(r, rmse=r[key], pareto=r["pareto"] if key == "rmse" else "")
-              for r in rows if r["sample"] == name and r["status"] == "ok"]
-        if key != "rmse":
-            mark_pareto(ok)
+        column = "pareto" if key == "rmse" else "pareto_converged"
+        ok = [dict(r, rmse=r[key], pareto=r.get(column, ""))
+              for r in rows if r["sample"] == name and r["status"] == "ok"
+              and isinstance(r.get(key), float)]
         # RMSE 0 (bit-identical to the reference) cannot go on a log axis: draw it at the
         # floor, labelled.
         positive = [r["rmse"] for r in ok if r["rmse"] > 0]
         floor = min(positive) / 10 if positive else 1e-9
         def y(r):
             return r["rmse"] if r["rmse"] > 0 else floor
-        ax.scatter([r["frame_ms"] for r in ok], [y(r) for r in ok], c="tab:blue", s=18,
-                   label="sweep point")
+        ax.scatter([r["frame_ms"] for r in ok], [y(r) for r in ok], s=18, label="sweep point",
+                   c=["tab:blue" if default_chip(r) else "tab:green" for r in ok])
         front = sorted((r for r in ok if r["pareto"] == "yes"), key=lambda r: r["frame_ms"])
         ax.plot([r["frame_ms"] for r in front], [y(r) for r in front], "o-", color="tab:red",
                 mfc="none", ms=9, label="Pareto front")
@@ -273,8 +289,11 @@ def plot(rows, path):
                         textcoords="offset points")
         if key == "rmse":
             ax.axhline(1e-3, color="grey", ls=":", lw=1, label="60 dB (RMSE 1e-3)")
+        if not ok:
+            continue
         ax.set_yscale("log")
-        ax.set_xlabel("frame time at the clock (ms)")
+        ax.set_xscale("log")  # -O0 is 8x slower than the rest
+        ax.set_xlabel("frame time at the clock (ms); green: other chip configurations")
         converged = f"converged ({CONVERGED_SPP} spp, depth {CONVERGED_DEPTH}) " \
             if key != "rmse" else ""
         ax.set_ylabel(f"RMSE against the {converged}double reference")
@@ -288,6 +307,28 @@ def plot(rows, path):
     plt.close(fig)
 
 
+def finish(rows, csv_path):
+    """Marks the fronts, writes the CSV and the plot beside it (accuracy.png)."""
+    mark_pareto(rows)
+    mark_pareto(rows, key="rmse_converged", column="pareto_converged", eligible=default_chip)
+    write_csv(csv_path, COLUMNS, rows)
+    plot(rows, csv_path.parent / "accuracy.png")
+
+
+def read_csv(path):
+    """accuracy.csv back as rows with numbers (for --replot)."""
+    rows = []
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            for k, v in row.items():
+                if k in ("frame_ms", "rmse", "psnr_db", "max_abs_error", "mean_flip",
+                         "host_seconds", "sim_wall_seconds", "rmse_converged",
+                         "psnr_converged_db") and v != "":
+                    row[k] = float(v)
+            rows.append(row)
+    return rows
+
+
 def write_csv(path, columns, rows):
     with open(path, "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
@@ -299,7 +340,9 @@ def write_csv(path, columns, rows):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--build", required=True, type=Path, help="the build directory")
+    parser.add_argument("--build", type=Path, help="the build directory")
+    parser.add_argument("--replot", type=Path, metavar="CSV",
+                        help="re-mark the fronts of an accuracy.csv and redraw its plot")
     parser.add_argument("--out", type=Path, help="output directory (default <build>/bench/accuracy)")
     parser.add_argument("--quick", action="store_true",
                         help="3 points of spheres at 16 x 16 (the ctest smoke test)")
@@ -311,6 +354,12 @@ def main():
     parser.add_argument("-v", "--verbose", action="store_true")
     args = parser.parse_args()
 
+    if not args.build and not args.replot:
+        parser.error("--build is required")
+    if args.replot:
+        finish(read_csv(args.replot), args.replot.resolve())
+        print(f"sweep: re-marked {args.replot}, drew {args.replot.resolve().parent / 'accuracy.png'}")
+        return 0
     build = args.build.resolve()
     out = (args.out or build / "bench" / "accuracy").resolve()
     out.mkdir(parents=True, exist_ok=True)
@@ -342,10 +391,8 @@ def main():
                              "timing_host_seconds": default["host_seconds"],
                              "timing_over_functional": default["host_seconds"] / functional
                              if functional > 0 else math.inf})
-    mark_pareto(rows)
-    write_csv(out / "accuracy.csv", COLUMNS, rows)
+    finish(rows, out / "accuracy.csv")
     write_csv(out / "simulator.csv", SIM_COLUMNS, sim_rows)
-    plot(rows, out / "accuracy.png")
     elapsed = time.monotonic() - start
     failed = [r for r in rows if r["status"] != "ok"]
     print(f"sweep: {len(rows)} points ({len(failed)} failed) in {elapsed:.0f} s; "
