@@ -1,6 +1,7 @@
 #include "trax/profile/Collector.h"
 
 #include <algorithm>
+#include <map>
 
 namespace trax::profile {
 
@@ -48,19 +49,12 @@ void Collector::executed(unsigned lane, const sim::ThreadState &t, uint32_t pc,
   Track &track = tracks_[t.id];
   Lane &l = lanes_[lane];
   const uint32_t context = track.stack.back();
-  if (context >= l.instructions.size()) {
-    l.instructions.resize(context + 1);
-    l.cycles.resize(context + 1);
-  }
-  std::vector<uint64_t> &counts = l.instructions[context];
-  if (counts.empty())
-    counts.assign(kind_.size(), 0);
-  ++counts[pc];
+  if (context >= l.rows.size())
+    l.rows.resize(context + 1);
+  Cell &cell = cellOf(l.rows[context], pc);
+  ++cell.instructions;
   if (timed_) {
-    std::vector<uint64_t> &cycles = l.cycles[context];
-    if (cycles.empty())
-      cycles.assign(kind_.size(), 0);
-    cycles[pc] +=
+    cell.cycles +=
         static_cast<uint64_t>(static_cast<int64_t>(cycle) - track.lastIssue);
     track.lastIssue = static_cast<int64_t>(cycle);
   }
@@ -74,20 +68,36 @@ void Collector::executed(unsigned lane, const sim::ThreadState &t, uint32_t pc,
     track.stack.pop_back();
 }
 
+Collector::Cell &Collector::cellOf(Row &row, uint32_t pc) {
+  if (row.cells.empty()) {
+    row.base = pc;
+    row.cells.resize(1);
+  } else if (pc < row.base) {
+    row.cells.insert(row.cells.begin(), row.base - pc, Cell{});
+    row.base = pc;
+  } else if (pc - row.base >= row.cells.size()) {
+    row.cells.resize(pc - row.base + 1);
+  }
+  return row.cells[pc - row.base];
+}
+
 std::vector<Sample> Collector::samples() const {
   std::vector<Sample> out;
-  for (uint32_t c = 0; c < contexts_.size(); ++c)
-    for (uint32_t pc = 0; pc < kind_.size(); ++pc) {
-      Sample s{c, pc, 0, 0};
-      for (const Lane &l : lanes_) {
-        if (c < l.instructions.size() && !l.instructions[c].empty())
-          s.instructions += l.instructions[c][pc];
-        if (c < l.cycles.size() && !l.cycles[c].empty())
-          s.cycles += l.cycles[c][pc];
-      }
-      if (s.instructions || s.cycles)
-        out.push_back(s);
-    }
+  for (uint32_t c = 0; c < contexts_.size(); ++c) {
+    std::map<uint32_t, Cell> merged;
+    for (const Lane &l : lanes_)
+      if (c < l.rows.size())
+        for (size_t k = 0; k < l.rows[c].cells.size(); ++k) {
+          const Cell &cell = l.rows[c].cells[k];
+          if (cell.instructions || cell.cycles) {
+            Cell &m = merged[l.rows[c].base + static_cast<uint32_t>(k)];
+            m.instructions += cell.instructions;
+            m.cycles += cell.cycles;
+          }
+        }
+    for (const auto &[pc, cell] : merged)
+      out.push_back({c, pc, cell.instructions, cell.cycles});
+  }
   return out;
 }
 

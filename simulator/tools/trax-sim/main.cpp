@@ -33,6 +33,9 @@ int run(const simtool::Options &o) {
   sim::Program program = sim::loadProgramFile(o.program);
   if (o.disassemble)
     return disassemble(program);
+  if (!o.profileFile.empty() && (o.debug || !o.debugScript.empty()))
+    throw std::runtime_error("--profile and --debug cannot be combined (profile the "
+                             "program in a run of its own)");
   std::optional<profile::Session> profiler; // before the run: FILE must be writable
   if (!o.profileFile.empty())
     profiler.emplace(o.profileFile, o.program, program, o.chip.fma, o.timing.active());

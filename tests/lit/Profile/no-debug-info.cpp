@@ -1,5 +1,5 @@
 // A program without -g is profiled by its ELF function symbols, with a note that line data
-// needs -g; bad --profile paths are clear errors before the run.
+// needs -g; bad --profile paths (and --profile with --debug) are clear errors before the run.
 // REQUIRES: trax-cc, trax-sim
 // RUN: rm -rf %t && mkdir -p %t
 // RUN: trax-cc -O1 %S/Inputs/hot.cpp -o %t/hot.elf
@@ -11,6 +11,7 @@
 // RUN: not trax-sim %t/hot.elf --profile %t/missing-dir/p.json 2>&1 | FileCheck %s --check-prefix=BADPATH
 // RUN: not trax-sim %t/hot.elf --profile %t 2>&1 | FileCheck %s --check-prefix=DIRECTORY
 // RUN: not trax-sim %t/hot.elf --profile "" 2>&1 | FileCheck %s --check-prefix=EMPTY
+// RUN: not trax-sim %t/hot.elf --profile %t/d.json --debug < /dev/null 2>&1 | FileCheck %s --check-prefix=DEBUG
 
 // CHECK: profile: {{[0-9]+}} instructions
 // CHECK-NEXT: note: {{.*}}hot.elf: no debug information (compile with trax-cc -g); functions come from the ELF symbols
@@ -27,3 +28,4 @@
 // BADPATH: trax-sim: error: {{.*}}missing-dir/p.json: cannot write the profile (No such file or directory)
 // DIRECTORY: trax-sim: error: {{.*}}: cannot write the profile (Is a directory)
 // EMPTY: trax-sim: error: {{.*}}--profile needs a file name
+// DEBUG: trax-sim: error: --profile and --debug cannot be combined

@@ -62,9 +62,18 @@ public:
 private:
   uint32_t child(unsigned lane, uint32_t parent, uint32_t callSite);
 
+  // Counts of one context on one lane over the pcs [base, base + cells.size()):
+  // a context runs one function's code, so a window is small and dense.
+  struct Cell {
+    uint64_t instructions = 0, cycles = 0;
+  };
+  struct Row {
+    uint32_t base = 0;
+    std::vector<Cell> cells;
+  };
+  static Cell &cellOf(Row &row, uint32_t pc);
   struct alignas(64) Lane {
-    std::vector<std::vector<uint64_t>> instructions,
-        cycles; // [context][pc], grown lazily
+    std::vector<Row> rows; // by context, grown lazily
     std::unordered_map<uint64_t, uint32_t>
         children; // (parent, call site) -> context
   };
