@@ -49,6 +49,17 @@ if(TARGET trax-sim)
   endforeach()
 endif()
 
+# trax-sim --debug's commands, run as sessions on a fixed program with debug information.
+if(TARGET trax_debugger)
+  trax_fuzz_target(debug SOURCES FuzzDebugger.cpp LIBS trax_debugger)
+  foreach(t trax-replay-debug fuzz-debug)
+    if(TARGET ${t})
+      target_compile_definitions(${t} PRIVATE
+        TRAX_FUZZ_DEBUG_PROGRAM="${CMAKE_CURRENT_SOURCE_DIR}/data/debug-target.elf")
+    endif()
+  endforeach()
+endif()
+
 if(TARGET TRaX)
   separate_arguments(trax_fuzz_llvm_defs NATIVE_COMMAND ${LLVM_DEFINITIONS})
   trax_fuzz_target(asm HEAVY SOURCES FuzzAssembler.cpp LIBS TRaX LLVM)
