@@ -11,17 +11,20 @@ namespace trax::timing {
 
 TimingConfig::TimingConfig() {
   using isa::Unit;
-  // simtrax's default.config: latency, units per TM.
-  unit(Unit::FPADD) = {2, 2};
-  unit(Unit::FPMIN) = {1, 1};
-  unit(Unit::FPCMP) = {1, 1};
-  unit(Unit::INTADD) = {1, 1};
-  unit(Unit::FPMUL) = {2, 1};
-  unit(Unit::INTMUL) = {1, 1};
-  unit(Unit::FPINV) = {16, 1};
-  unit(Unit::CONV) = {1, 1};
-  unit(Unit::BLT) = {1, 1};
-  unit(Unit::BITWISE) = {1, 1};
+  // simtrax's defaults: latency, units per TM; area (um^2 per unit) and power
+  // (mW when busy) are the columns of simtrax's samples/configs/default.config
+  // (65 nm; docs/timing.md "Area and energy"), FPCMP, CONV and BLT with the
+  // area 0 that file gives them.
+  unit(Unit::FPADD) = {2, 2, 3311, 0.719};
+  unit(Unit::FPMIN) = {1, 1, 721, 0.13};
+  unit(Unit::FPCMP) = {1, 1, 0, 0.13};
+  unit(Unit::INTADD) = {1, 1, 450, 0.101};
+  unit(Unit::FPMUL) = {2, 1, 10327, 3.15};
+  unit(Unit::INTMUL) = {1, 1, 9184, 2.97};
+  unit(Unit::FPINV) = {16, 1, 57936, 45.55};
+  unit(Unit::CONV) = {1, 1, 0, 0.001};
+  unit(Unit::BLT) = {1, 1, 0, 0.13};
+  unit(Unit::BITWISE) = {1, 1, 450, 0.101};
   unit(Unit::DEBUG) = {1, 100};
   // Not functional units in simtrax: the local store is private to each TP
   // (count is ignored), global accesses are limited by the L1 banks, atomics by
@@ -226,9 +229,9 @@ void parseTimingConfig(std::string_view text, const std::string &name,
         continue;
       }
       l.arity(
-          9, 9,
+          9, 10,
           "DRAM channels banks-per-channel row-bytes tCAS-ns tRCD-ns tRP-ns "
-          "GB/s-per-channel controller-ns` or `DRAM flat");
+          "GB/s-per-channel controller-ns [nJ-per-access]` or `DRAM flat");
       DramConfig &d = config.dram;
       d.flat = false;
       d.channels = static_cast<uint32_t>(l.integer(1, 1, 1024));
@@ -239,6 +242,8 @@ void parseTimingConfig(std::string_view text, const std::string &name,
       d.tRpNs = l.real(6);
       d.channelGBps = l.real(7);
       d.controllerNs = l.real(8);
+      if (l.size() > 9)
+        d.energyNjPerAccess = l.real(9);
     } else if (key == "BARRIER") {
       l.arity(2, 2, "BARRIER latency");
       config.barrierLatency = static_cast<uint32_t>(l.integer(1, 1, 100000));

@@ -48,9 +48,10 @@ uint64_t dramReads(const TimingStats &s) {
 }
 double ratio(double a, double b) { return b ? a / b : 0; }
 
-// Area (mm^2) and energy (J) per block from the configuration's optional
-// simtrax columns: a unit's area counts once per unit per TM; its energy is
-// power x one cycle per issue (an access, for the caches).
+// Area (mm^2) and energy (J) per block from the configuration's area and power
+// columns (docs/timing.md "Area and energy"): a unit's area counts once per
+// unit per TM; its energy is power x one cycle per issue (an access, for the
+// caches); DRAM has no area on the chip and its energy per line access.
 struct Block {
   std::string name;
   double areaMm2 = 0, energyJ = 0;
@@ -77,6 +78,12 @@ std::vector<Block> areaEnergy(const TimingStats &s, const TimingConfig &c) {
   if (c.l2.enabled && (c.l2.areaUm2 || c.l2.powerMw))
     blocks.push_back({"L2", c.l2.areaUm2 * 1e-6 * double(s.l2.size()),
                       c.l2.powerMw * 1e-3 * cycleSeconds * double(l2Accesses)});
+  uint64_t dramAccesses = 0;
+  for (const DramChannelStats &ch : s.dram)
+    dramAccesses += ch.reads + ch.writes;
+  if (c.dram.energyNjPerAccess)
+    blocks.push_back(
+        {"DRAM", 0, c.dram.energyNjPerAccess * 1e-9 * double(dramAccesses)});
   return blocks;
 }
 
@@ -193,7 +200,7 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
   const std::vector<Block> blocks = areaEnergy(s, config);
   if (!blocks.empty()) {
     double area = 0, energy = 0;
-    out += "timing: area mm2 / energy J (configuration columns):";
+    out += "timing: area mm2 / energy J:";
     for (const Block &b : blocks) {
       line(" %s %.3f/%.3g", b.name.c_str(), b.areaMm2, b.energyJ);
       area += b.areaMm2;

@@ -123,6 +123,8 @@ TEST(TimingConfig, ShippedDefaultFileIsTheBuiltInDefault) {
   for (unsigned u = 0; u < NumUnits; ++u) {
     EXPECT_EQ(file.units[u].latency, builtIn.units[u].latency) << u;
     EXPECT_EQ(file.units[u].count, builtIn.units[u].count) << u;
+    EXPECT_DOUBLE_EQ(file.units[u].areaUm2, builtIn.units[u].areaUm2) << u;
+    EXPECT_DOUBLE_EQ(file.units[u].powerMw, builtIn.units[u].powerMw) << u;
   }
   for (auto [a, b] :
        {std::pair{&file.l1, &builtIn.l1}, std::pair{&file.l2, &builtIn.l2}}) {
@@ -130,7 +132,10 @@ TEST(TimingConfig, ShippedDefaultFileIsTheBuiltInDefault) {
     EXPECT_EQ(a->capacityWords, b->capacityWords);
     EXPECT_EQ(a->banks, b->banks);
     EXPECT_EQ(a->log2LineWords, b->log2LineWords);
+    EXPECT_DOUBLE_EQ(a->areaUm2, b->areaUm2);
+    EXPECT_DOUBLE_EQ(a->powerMw, b->powerMw);
   }
+  EXPECT_DOUBLE_EQ(file.dram.energyNjPerAccess, builtIn.dram.energyNjPerAccess);
   EXPECT_EQ(file.dram.flat, builtIn.dram.flat);
   EXPECT_EQ(file.dram.flatLatency, builtIn.dram.flatLatency);
   EXPECT_EQ(file.dram.channels, builtIn.dram.channels);
@@ -154,7 +159,8 @@ TEST(TimingConfig, ShippedDefaultFileIsTheBuiltInDefault) {
 
 TEST(TimingConfig, AreaAndEnergyFromTheColumns) {
   TimingConfig c;
-  parseTimingConfig("FPADD 2 2 3000 0.5\nL1 1 8192 4 4 1500000 10\n",
+  parseTimingConfig("FPADD 2 2 3000 0.5\nFPMUL 2 1 0 0\n"
+                    "L1 1 8192 4 4 1500000 10\n",
                     "a.config", c);
   TimingStats s;
   s.tms = 4;
@@ -171,7 +177,7 @@ TEST(TimingConfig, AreaAndEnergyFromTheColumns) {
   // L1: 1.5 mm2 x 4 TMs; 50 accesses x 10 mW x 1 ns.
   EXPECT_DOUBLE_EQ(j["L1"]["area_mm2"].get<double>(), 6.0);
   EXPECT_DOUBLE_EQ(j["L1"]["energy_j"].get<double>(), 5e-10);
-  EXPECT_FALSE(j.contains("FPMUL")); // no columns: no estimate
+  EXPECT_FALSE(j.contains("FPMUL")); // zero columns: no estimate
 }
 
 TEST(TimingConfig, MissingFile) {

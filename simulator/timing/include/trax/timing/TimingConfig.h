@@ -54,6 +54,9 @@ struct DramConfig {
   double channelGBps = 12.8;
   double controllerNs =
       60; // request queueing, interconnect and controller, both ways
+  // Energy of one line read or written (our estimate, docs/timing.md "Area and
+  // energy"); also used with DRAM flat.
+  double energyNjPerAccess = 20;
 };
 
 struct InstructionCacheConfig {
@@ -64,8 +67,10 @@ struct InstructionCacheConfig {
 
 struct TimingConfig {
   std::array<UnitConfig, NumUnits> units;
-  CacheConfig l1{true, 1, 8192, 4, 4};
-  CacheConfig l2{true, 3, 131072, 8, 4};
+  // Areas and powers: L1 simtrax's default.config area, the rest our estimates
+  // (docs/timing.md "Area and energy").
+  CacheConfig l1{true, 1, 8192, 4, 4, 1490540, 30};
+  CacheConfig l2{true, 3, 131072, 8, 4, 23848640, 300};
   DramConfig dram;
   InstructionCacheConfig icache;
   // Global-register operations: one served per cycle chip-wide, the result back
