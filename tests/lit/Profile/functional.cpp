@@ -1,6 +1,7 @@
 // trax-sim --profile in the functional model: the hot loop of Inputs/hot.cpp is attributed to
 // its lines and functions (mix inlined into hot, hot called from trax_main), the files are
-// consistent with the simulator's counts, and 1 and 2 host threads give the same files.
+// consistent with the simulator's counts, and 1 and 2 host threads (and a small quantum)
+// give the same files.
 // REQUIRES: trax-cc, trax-sim
 // RUN: rm -rf %t && mkdir -p %t
 // RUN: trax-cc -g -O1 %S/Inputs/hot.cpp -o %t/hot.elf
@@ -14,6 +15,9 @@
 // RUN: diff %t/p1.json %t/p2.json
 // RUN: diff %t/p1.json.folded %t/p2.json.folded
 // RUN: diff %t/p1.json.annotated.txt %t/p2.json.annotated.txt
+// RUN: trax-sim %t/hot.elf --tms 1 --tps 4 --quantum 7 -q --profile %t/q.json > /dev/null
+// RUN: diff %t/p1.json %t/q.json
+// RUN: diff %t/p1.json.folded %t/q.json.folded
 
 // 4 threads x 2000 iterations in mix (line 6) and the loop (line 11): exact counts depend on
 // the code generator, the shares do not (check_profile.py --hot-loop checks them too).
