@@ -8,6 +8,9 @@
 #include "llvm/CodeGen/MachineInstrBuilder.h"
 #include "llvm/CodeGen/MachineMemOperand.h"
 #include "llvm/CodeGen/MachineRegisterInfo.h"
+#include "llvm/CodeGen/RegisterScavenging.h"
+#include "llvm/IR/DiagnosticInfo.h"
+#include "llvm/IR/Function.h"
 #include "llvm/MC/MCAsmInfo.h"
 #include "llvm/Support/ErrorHandling.h"
 #include "llvm/Target/TargetMachine.h"
@@ -259,6 +262,43 @@ bool TRaXInstrInfo::isBranchOffsetInRange(unsigned BranchOpc,
   if (BranchOpc == TRaX::PseudoBR)
     return isInt<20>(BrOffset / 4);
   return isInt<14>(BrOffset / 4);
+}
+
+void TRaXInstrInfo::insertIndirectBranch(MachineBasicBlock &MBB,
+                                         MachineBasicBlock &DestBB,
+                                         MachineBasicBlock &RestoreBB,
+                                         const DebugLoc &DL, int64_t BrOffset,
+                                         RegScavenger *RS) const {
+  assert(RS && "branch relaxation needs the register scavenger");
+  assert(MBB.empty() && "the far jump gets a block of its own");
+  MachineFunction &MF = *MBB.getParent();
+  MachineRegisterInfo &MRI = MF.getRegInfo();
+  Register Scratch = MRI.createVirtualRegister(&TRaX::GPRRegClass);
+  MachineInstr &Lui = *BuildMI(MBB, MBB.end(), DL, get(TRaX::LUI), Scratch)
+                           .addMBB(&DestBB, TRaXII::MO_HI);
+  BuildMI(MBB, MBB.end(), DL, get(TRaX::ADDI), Scratch)
+      .addReg(Scratch, RegState::Kill)
+      .addMBB(&DestBB, TRaXII::MO_LO);
+  BuildMI(MBB, MBB.end(), DL, get(TRaX::PseudoBRIND))
+      .addReg(Scratch, RegState::Kill);
+
+  RS->enterBasicBlockEnd(MBB);
+  Register Reg = RS->scavengeRegisterBackwards(TRaX::GPRRegClass,
+                                               Lui.getIterator(),
+                                               /*RestoreAfter=*/false, 0,
+                                               /*AllowSpill=*/false);
+  if (!Reg) {
+    // 64 registers make this all but impossible; say so rather than guess one.
+    MF.getFunction().getContext().diagnose(DiagnosticInfoUnsupported(
+        MF.getFunction(),
+        "a jump spans more than 512K instructions and no register is free "
+        "for its address",
+        DL));
+    Reg = TRaX::R1;
+  }
+  MRI.replaceRegWith(Scratch, Reg);
+  MRI.clearVirtRegs();
+  RS->setRegUsed(Reg);
 }
 
 unsigned TRaXInstrInfo::getInstSizeInBytes(const MachineInstr &MI) const {

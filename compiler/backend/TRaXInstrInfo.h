@@ -54,6 +54,11 @@ public:
   MachineBasicBlock *getBranchDestBlock(const MachineInstr &MI) const override;
   bool isBranchOffsetInRange(unsigned BranchOpc,
                              int64_t BrOffset) const override;
+  /// A jump beyond jal's reach: lui/addi of the target's address into a scavenged
+  /// register, then jalr.
+  void insertIndirectBranch(MachineBasicBlock &MBB, MachineBasicBlock &NewDestBB,
+                            MachineBasicBlock &RestoreBB, const DebugLoc &DL,
+                            int64_t BrOffset, RegScavenger *RS) const override;
 
   unsigned getInstSizeInBytes(const MachineInstr &MI) const override;
 

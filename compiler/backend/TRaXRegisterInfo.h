@@ -24,6 +24,11 @@ struct TRaXRegisterInfo : public TRaXGenRegisterInfo {
   bool requiresFrameIndexScavenging(const MachineFunction &MF) const override {
     return true;
   }
+  // Live-ins after register allocation let branch relaxation scavenge the register of a
+  // far jump (TRaXInstrInfo::insertIndirectBranch).
+  bool trackLivenessAfterRegAlloc(const MachineFunction &MF) const override {
+    return true;
+  }
 
   bool eliminateFrameIndex(MachineBasicBlock::iterator MI, int SPAdj,
                            unsigned FIOperandNum,

@@ -90,6 +90,10 @@ public:
     addPass(createTRaXISelDag(getTRaXTargetMachine(), getOptLevel()));
     return false;
   }
+
+  // Conditional branches reach +-8K instructions: farther ones become an inverted
+  // branch over a jal (+-512K), farther jumps lui/addi/jalr.
+  void addPreEmitPass() override { addPass(&BranchRelaxationPassID); }
 };
 } // namespace
 

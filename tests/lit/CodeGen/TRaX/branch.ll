@@ -71,11 +71,11 @@ define void @ifelse(i32 %a) {
 ; CHECK-NEXT: # %bb.0:
 ; CHECK-NEXT: addi sp, sp, -16
 ; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
-; CHECK-NEXT: blt a0, zero, .LBB3_1
-; CHECK-NEXT: # %bb.2: # %f
+; CHECK-NEXT: blt a0, zero, .LBB3_2
+; CHECK-NEXT: # %bb.1: # %f
 ; CHECK-NEXT: jal ra, g
 ; CHECK-NEXT: jal zero, .LBB3_3
-; CHECK-NEXT: .LBB3_1: # %t
+; CHECK-NEXT: .LBB3_2: # %t
 ; CHECK-NEXT: jal ra, f
 ; CHECK-NEXT: .LBB3_3: # %e
 ; CHECK-NEXT: lw ra, 12(sp) # 4-byte Folded Reload
@@ -190,7 +190,7 @@ define i32 @switch(i32 %a) {
 ; CHECK-NEXT: .LBB9_2: # %c0
 ; CHECK-NEXT: addi a0, zero, 10
 ; CHECK-NEXT: jalr zero, ra, 0
-; CHECK-NEXT: .LBB9_6: # %c4
+; CHECK-NEXT: .LBB9_3: # %c4
 ; CHECK-NEXT: addi a0, zero, 54
 ; CHECK-NEXT: jalr zero, ra, 0
 ; CHECK-NEXT: .LBB9_4: # %c2
@@ -199,7 +199,7 @@ define i32 @switch(i32 %a) {
 ; CHECK-NEXT: .LBB9_5: # %c3
 ; CHECK-NEXT: addi a0, zero, 43
 ; CHECK-NEXT: jalr zero, ra, 0
-; CHECK-NEXT: .LBB9_3: # %c1
+; CHECK-NEXT: .LBB9_6: # %c1
 ; CHECK-NEXT: addi a0, zero, 21
 ; CHECK-NEXT: jalr zero, ra, 0
 ; CHECK-NEXT: .LBB9_7: # %d
