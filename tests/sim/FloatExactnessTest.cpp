@@ -42,8 +42,7 @@ constexpr uint32_t SignBit = 0x80000000u;
 float asF(uint32_t b) { return std::bit_cast<float>(b); }
 uint32_t bitsOf(float f) { return std::bit_cast<uint32_t>(f); }
 bool isNaN(uint32_t b) { return (b & 0x7fffffffu) > 0x7f800000u; }
-// A float result as isa.md wants it: every NaN is the canonical one.
-uint32_t result(float f) { return f != f ? CanonicalNaNBits : bitsOf(f); }
+// A result as isa.md wants it: every NaN is the canonical one.
 uint32_t resultOfDouble(double d) {
   return d != d ? CanonicalNaNBits : bitsOf(static_cast<float>(d));
 }
