@@ -84,7 +84,8 @@ LocalReader Session::localReader(uint32_t thread) const {
   const sim::ThreadState &t = machine_.thread(thread);
   const uint32_t size = machine_.context().localStoreSize;
   return [&t, size](uint32_t address, uint32_t &word) {
-    if (address >= size || size - address < 4)
+    // As for the program: the first 256 bytes are never mapped (null pointers).
+    if (address < sim::LocalStoreBase || address >= size || size - address < 4)
       return false;
     std::memcpy(&word, t.local + address, 4);
     return true;
@@ -337,6 +338,7 @@ bool Session::shouldStopBefore(const sim::ThreadState &t) {
       // Returned from the starting function: finish the caller's line, then stop.
       const LineRow *row = info_.rowAt(pc);
       callDepth_ = 0;
+      leftFunction_ = true;
       startLine_ = row ? row->line : 0;
       startFile_ = row ? row->fileIndex : 0;
       startInline_ = inlineDepth(pc);
@@ -371,7 +373,7 @@ bool Session::shouldStopBefore(const sim::ThreadState &t) {
       callDepth_ = 0;
       return false;
     }
-    bool otherFunction = depth != startInline_ || callDepth_ != 0;
+    bool otherFunction = depth != startInline_ || callDepth_ != 0 || leftFunction_;
     reportStop("", otherFunction);
     return true;
   }
@@ -465,7 +467,8 @@ bool Session::stopRequested() {
   const sim::ThreadState &t = machine_.thread(selected_);
   if (mode_ != Mode::None &&
       (t.status == sim::ThreadStatus::Halted || t.status == sim::ThreadStatus::Faulted)) {
-    if (t.status == sim::ThreadStatus::Halted) {
+    if (t.status == sim::ThreadStatus::Halted && haltShown_ != t.id) {
+      haltShown_ = t.id;
       announceHalt(t);
       mode_ = Mode::None;
       if (!prompt())
@@ -503,6 +506,7 @@ bool Session::startAction(const Command &c) {
   remaining_ = c.count;
   callDepth_ = 0;
   inPrologue_ = 0;
+  leftFunction_ = false;
   const uint32_t pc = program_.textBase + 4 * t.pc;
   const LineRow *row = info_.rowAt(pc);
   startLine_ = row ? row->line : 0;
