@@ -41,6 +41,9 @@ CORNELL = ["--model", "../cornell/cornell.obj", "--view-file", "../cornell/corne
 # The chip every point runs on (32 threads), and the host run's shape.
 CHIP = ["--tms", "4", "--tps", "8"]
 HOST_CHIP = ["--tms", "1", "--tps", "2"]
+# Runs of each simulator mode for simulator.csv (the best counts).
+SIM_REPEATS = 3
+
 # The goal (docs/accuracy.md): in robust mode every sample's PSNR against its double
 # reference is at least this.
 GOAL_PSNR_DB = 60.0
@@ -380,16 +383,20 @@ def main():
             if row["status"] == "ok":
                 print(f"{sample.name:13} {point.name:17} {row['frame_ms']:9.3f} ms  "
                       f"PSNR {row['psnr_db']:7.2f} dB  FLIP {row['mean_flip']:.5f}", flush=True)
-        # The simulator itself: the functional run against the cycle-level one.
+        # The simulator itself: the functional run against the cycle-level one, the best
+        # of SIM_REPEATS runs each (the shared machine's load varies).
         default = next(r for r in rows if r["sample"] == sample.name and r["point"] == "default")
         if default["status"] == "ok" and not args.goal:
             program = runner.program(sample, Point("default").compile_flags())
-            stats, _, _ = runner.simulate(sample, Point("default"), program, timing=False)
-            functional = stats["host_seconds"]  # the functional run's JSON is flat
+            functional = min(runner.simulate(sample, Point("default"), program, timing=False)[0]
+                             ["host_seconds"] for _ in range(SIM_REPEATS))  # flat JSON
+            timing = min([default["host_seconds"]] + [
+                runner.simulate(sample, Point("default"), program)[0]["host"]["seconds"]
+                for _ in range(SIM_REPEATS - 1)])
             sim_rows.append({"sample": sample.name, "instructions": default["instructions"],
                              "cycles": default["cycles"], "functional_host_seconds": functional,
-                             "timing_host_seconds": default["host_seconds"],
-                             "timing_over_functional": default["host_seconds"] / functional
+                             "timing_host_seconds": timing,
+                             "timing_over_functional": timing / functional
                              if functional > 0 else math.inf})
     finish(rows, out / "accuracy.csv")
     write_csv(out / "simulator.csv", SIM_COLUMNS, sim_rows)
