@@ -221,6 +221,9 @@ Command parseCommand(std::string_view line) {
     return c;
   }
   c.kind = found->kind;
+  if (!rest.empty() && rest[0] == '/' && c.kind != CommandKind::Print &&
+      c.kind != CommandKind::Examine)
+    throw CommandError(std::string(found->full) + " takes no /FORMAT");
   switch (c.kind) {
   case CommandKind::Break:
     c.argument = std::string(trim(rest));
@@ -265,9 +268,6 @@ Command parseCommand(std::string_view line) {
     noArgument(rest, found->full);
     break;
   }
-  if (rest.size() && rest[0] == '/' && c.kind != CommandKind::Print &&
-      c.kind != CommandKind::Examine)
-    throw CommandError(std::string(found->full) + " takes no /FORMAT");
   return c;
 }
 
