@@ -144,7 +144,13 @@ std::unique_ptr<ProgramInfo> ProgramInfo::load(const std::string &path) {
               [](const Impl::FdeRange &a, const Impl::FdeRange &b) { return a.begin < b.begin; });
   }
   info->impl_ = std::move(impl);
+  info->symbols_ = std::make_unique<debuginfo::SourceMap>(debuginfo::SourceMap::fromFile(path));
   return info;
+}
+
+std::string ProgramInfo::symbolAt(uint32_t pc) const {
+  const debuginfo::FunctionSymbol *s = symbols_ ? symbols_->symbolAt(pc) : nullptr;
+  return s ? s->name : "";
 }
 
 ProgramInfo::~ProgramInfo() = default;
@@ -320,7 +326,9 @@ std::vector<Frame> ProgramInfo::backtrace(const FrameRegisters &regs0, const Loc
     if (out.size() == before) {
       Frame frame;
       frame.pc = regs.pc;
-      frame.function = "??";
+      frame.function = symbolAt(lookup);
+      if (frame.function.empty())
+        frame.function = "??";
       frame.regs = regs;
       out.push_back(std::move(frame));
       break; // no debug information: no way to know the caller
@@ -402,16 +410,19 @@ struct TypedPlace {
 };
 
 DWARFDie stripType(DWARFDie t) {
-  while (t.isValid() && (t.getTag() == dw::DW_TAG_typedef || t.getTag() == dw::DW_TAG_const_type ||
+  for (int hops = 0; hops < 32 && t.isValid() && (t.getTag() == dw::DW_TAG_typedef || t.getTag() == dw::DW_TAG_const_type ||
                          t.getTag() == dw::DW_TAG_volatile_type ||
                          t.getTag() == dw::DW_TAG_restrict_type ||
-                         t.getTag() == dw::DW_TAG_atomic_type))
+                         t.getTag() == dw::DW_TAG_atomic_type);
+       ++hops)
     t = t.getAttributeValueAsReferencedDie(dw::DW_AT_type);
   return t;
 }
 
-uint64_t typeSize(DWARFDie t) {
+uint64_t typeSize(DWARFDie t, unsigned depth = 0) {
   t = stripType(t);
+  if (depth > 16)
+    return 0;
   if (!t.isValid())
     return 4;
   if (auto s = dw::toUnsigned(t.find(dw::DW_AT_byte_size)))
@@ -428,21 +439,23 @@ uint64_t typeSize(DWARFDie t) {
         else if (auto u = dw::toUnsigned(sub.find(dw::DW_AT_upper_bound)))
           n *= *u + 1;
       }
-    return n * typeSize(t.getAttributeValueAsReferencedDie(dw::DW_AT_type));
+    return n * typeSize(t.getAttributeValueAsReferencedDie(dw::DW_AT_type), depth + 1);
   }
   return 4;
 }
 
-std::string typeName(DWARFDie t) {
+std::string typeName(DWARFDie t, unsigned depth = 0) {
   if (!t.isValid())
     return "int";
+  if (depth > 16)
+    return "...";
   switch (t.getTag()) {
   case dw::DW_TAG_pointer_type:
-    return typeName(t.getAttributeValueAsReferencedDie(dw::DW_AT_type)) + " *";
+    return typeName(t.getAttributeValueAsReferencedDie(dw::DW_AT_type), depth + 1) + " *";
   case dw::DW_TAG_reference_type:
-    return typeName(t.getAttributeValueAsReferencedDie(dw::DW_AT_type)) + " &";
+    return typeName(t.getAttributeValueAsReferencedDie(dw::DW_AT_type), depth + 1) + " &";
   case dw::DW_TAG_const_type:
-    return "const " + typeName(t.getAttributeValueAsReferencedDie(dw::DW_AT_type));
+    return "const " + typeName(t.getAttributeValueAsReferencedDie(dw::DW_AT_type), depth + 1);
   default:
     break;
   }
@@ -977,6 +990,12 @@ private:
   }
 
   TypedPlace unary() {
+    if (++depth_ > 64)
+      throw ExprError("the expression nests too deeply");
+    struct Leave {
+      unsigned &d;
+      ~Leave() { --d; }
+    } leave{depth_};
     if (eat("*"))
       return deref(unary());
     if (eat("&")) {
@@ -1122,6 +1141,7 @@ private:
 
   std::string_view text_;
   size_t at_ = 0;
+  unsigned depth_ = 0;
   const FrameScope &s_;
   const FrameRegisters &regs_;
   const LocalReader &local_;

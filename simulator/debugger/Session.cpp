@@ -147,7 +147,7 @@ std::string Session::locationText(uint32_t pc) const {
   r.pc = pc;
   std::vector<Frame> f = info_.backtrace(r, [](uint32_t, uint32_t &) { return false; }, 1);
   if (f.empty() || f[0].file.empty())
-    return "pc " + hex8(pc);
+    return f.empty() || f[0].function == "??" ? "pc " + hex8(pc) : f[0].function;
   return f[0].function + " at " + f[0].file + ":" + std::to_string(f[0].line);
 }
 
@@ -183,8 +183,7 @@ void Session::addBreakpoint(const std::string &location) {
     bool isLine = !lineText.empty() && std::all_of(lineText.begin(), lineText.end(),
                                                    [](char c) { return c >= '0' && c <= '9'; });
     if (!info_.hasLines())
-      throw CommandError("no debug information (" + info_.problem() +
-                         "); use break *ADDRESS");
+      throw CommandError(info_.problem() + "; use break *ADDRESS");
     if (isLine) {
       if (lineText.size() > 9)
         throw CommandError("line number " + lineText + " is too large");
@@ -206,6 +205,13 @@ void Session::addBreakpoint(const std::string &location) {
       b.where = location;
     }
   }
+  // Damaged DWARF could name addresses outside .text: they can never be reached.
+  const uint32_t textEnd = program_.textBase + 4 * static_cast<uint32_t>(program_.text.size());
+  std::erase_if(b.addresses, [&](uint32_t a) {
+    return a < program_.textBase || a >= textEnd || (a & 3);
+  });
+  if (b.addresses.empty())
+    throw CommandError("the debug information puts " + location + " outside .text");
   for (uint32_t a : b.addresses)
     breakAt_[(a - program_.textBase) / 4] = 1;
   ++nextNumber_;
@@ -382,11 +388,10 @@ bool Session::shouldStopBefore(const sim::ThreadState &t) {
                                        inlineDepth(pc) < startInline_);
     if (!returned)
       return false;
-    out_ << "Run till exit done\n";
     reportStop("", true);
     if (callDepth_ < 0)
-      out_ << "Value returned: $a0 = " << static_cast<int32_t>(t.regs[4]) << " (" << hex8(t.regs[4])
-           << ")\n";
+      out_ << "Value returned is $a0 = " << static_cast<int32_t>(t.regs[4]) << " ("
+           << hex8(t.regs[4]) << ")\n";
     return true;
   }
   default:
@@ -552,7 +557,8 @@ bool Session::startAction(const Command &c) {
     phase_ = Phase::Running;
     if (c.kind == CommandKind::Run || c.kind == CommandKind::Continue)
       out_ << "Starting program: " << program_.name << " (" << machine_.numThreads()
-           << " threads; debugging thread " << selected_ << ")\n";
+           << (machine_.numThreads() == 1 ? " thread" : " threads") << "; debugging thread "
+           << selected_ << ")\n";
   }
   return true;
 }
@@ -901,7 +907,8 @@ bool Session::prompt() {
 int Session::run(const sim::OutputSink &sink) {
   sink_ = &sink;
   out_ << "trax-sim debugger: " << program_.name << ", " << machine_.numThreads()
-       << " threads; debugging thread " << selected_ << " (help for commands)\n";
+       << (machine_.numThreads() == 1 ? " thread" : " threads") << "; debugging thread "
+       << selected_ << " (help for commands)\n";
   if (!info_.hasLines())
     out_ << "(" << info_.problem() << ")\n";
   if (!prompt())

@@ -77,7 +77,7 @@ void trax_main() {
 // DBG: finish
 // CHECK: Run till exit from #0  sum (n=3) at {{.*}}session.cpp:18
 // CHECK: twice (p={first = 3, second = 1.5}) at {{.*}}session.cpp:22
-// CHECK: Value returned: $a0 = 6
+// CHECK: Value returned is $a0 = 6
 // DBG: step
 // CHECK: (trax-db) step
 // CHECK-NEXT: trax_main () at {{.*}}session.cpp:28

@@ -96,9 +96,14 @@ public:
   // The file name a row refers to, as the line table spells it (full path).
   std::string fullPath(uint32_t fileIndex) const;
 
+  // The ELF function symbol holding pc (debuginfo::SourceMap::symbolAt: no DWARF needed),
+  // "" when none.
+  std::string symbolAt(uint32_t pc) const;
+
   struct Impl;
 
 private:
+  std::unique_ptr<debuginfo::SourceMap> symbols_;
   ProgramInfo() = default;
   std::unique_ptr<Impl> impl_;
   std::string problem_;
