@@ -6,6 +6,7 @@
 #include "TRaXMachineFunctionInfo.h"
 #include "TRaXSubtarget.h"
 #include "TRaXTargetMachine.h"
+#include "llvm/ADT/SmallSet.h"
 #include "llvm/ADT/StringSwitch.h"
 #include "llvm/CodeGen/CallingConvLower.h"
 #include "llvm/CodeGen/MachineFrameInfo.h"
@@ -364,17 +365,44 @@ TRaXTargetLowering::EmitInstrWithCustomInserter(MachineInstr &MI,
   MachineFunction *F = BB->getParent();
   MachineFunction::iterator It = ++BB->getIterator();
 
+  // Selects that follow on the same condition (a swap, a min/max pair) share one
+  // diamond: one branch and one PHI each. A select that uses the result of an earlier
+  // one in the group ends it (its PHI would need the other's incoming values).
+  auto SameCondition = [&](const MachineInstr &Other) {
+    return Other.getOpcode() == TRaX::Select_GPR &&
+           Other.getOperand(1).getReg() == MI.getOperand(1).getReg() &&
+           Other.getOperand(2).getReg() == MI.getOperand(2).getReg() &&
+           Other.getOperand(3).getImm() == MI.getOperand(3).getImm();
+  };
+  SmallVector<MachineInstr *, 4> Group = {&MI};
+  SmallSet<Register, 4> GroupDefs;
+  GroupDefs.insert(MI.getOperand(0).getReg());
+  // Debug values between the group's selects move after its PHIs.
+  SmallVector<MachineInstr *, 4> DebugBetween;
+  MachineBasicBlock::iterator Next = std::next(MachineBasicBlock::iterator(MI));
+  for (MachineBasicBlock::iterator Scan = Next; Scan != BB->end(); ++Scan) {
+    if (Scan->isDebugInstr())
+      continue;
+    if (!SameCondition(*Scan) || GroupDefs.count(Scan->getOperand(4).getReg()) ||
+        GroupDefs.count(Scan->getOperand(5).getReg()))
+      break;
+    for (MachineBasicBlock::iterator D = Next; D != Scan; ++D)
+      DebugBetween.push_back(&*D);
+    Group.push_back(&*Scan);
+    GroupDefs.insert(Scan->getOperand(0).getReg());
+    Next = std::next(Scan);
+  }
+
   //   HeadMBB: b<cc> lhs, rhs, TailMBB
   //   FalseMBB: (falls through)
-  //   TailMBB: dst = phi [true, HeadMBB], [false, FalseMBB]
+  //   TailMBB: dst = phi [true, HeadMBB], [false, FalseMBB] for each select
   MachineBasicBlock *HeadMBB = BB;
   MachineBasicBlock *FalseMBB = F->CreateMachineBasicBlock(LLVMBB);
   MachineBasicBlock *TailMBB = F->CreateMachineBasicBlock(LLVMBB);
   F->insert(It, FalseMBB);
   F->insert(It, TailMBB);
 
-  TailMBB->splice(TailMBB->begin(), HeadMBB,
-                  std::next(MachineBasicBlock::iterator(MI)), HeadMBB->end());
+  TailMBB->splice(TailMBB->begin(), HeadMBB, Next, HeadMBB->end());
   TailMBB->transferSuccessorsAndUpdatePHIs(HeadMBB);
   HeadMBB->addSuccessor(FalseMBB);
   HeadMBB->addSuccessor(TailMBB);
@@ -385,14 +413,18 @@ TRaXTargetLowering::EmitInstrWithCustomInserter(MachineInstr &MI,
       .addReg(MI.getOperand(2).getReg())
       .addMBB(TailMBB);
 
-  BuildMI(*TailMBB, TailMBB->begin(), DL, TII.get(TRaX::PHI),
-          MI.getOperand(0).getReg())
-      .addReg(MI.getOperand(4).getReg())
-      .addMBB(HeadMBB)
-      .addReg(MI.getOperand(5).getReg())
-      .addMBB(FalseMBB);
-
-  MI.eraseFromParent();
+  MachineBasicBlock::iterator InsertPt = TailMBB->begin();
+  for (MachineInstr *Select : Group) {
+    BuildMI(*TailMBB, InsertPt, Select->getDebugLoc(), TII.get(TRaX::PHI),
+            Select->getOperand(0).getReg())
+        .addReg(Select->getOperand(4).getReg())
+        .addMBB(HeadMBB)
+        .addReg(Select->getOperand(5).getReg())
+        .addMBB(FalseMBB);
+    Select->eraseFromParent();
+  }
+  for (MachineInstr *D : DebugBetween)
+    TailMBB->splice(InsertPt, HeadMBB, D->getIterator());
   return TailMBB;
 }
 
