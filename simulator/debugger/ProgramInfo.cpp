@@ -399,9 +399,11 @@ namespace {
 
 // Where a value lives.
 struct Place {
-  enum Kind { Register, Memory, Value, None } kind = None;
+  enum Kind { Register, Memory, Value, None, Pieces } kind = None;
   uint32_t where = 0; // register number, local address, or the value itself
   std::string why;    // None: "<optimized out>" or a reason
+  // Pieces: the value's bytes in order, each from its own place (DW_OP_piece).
+  std::vector<std::pair<Place, uint32_t>> pieces;
 };
 
 struct TypedPlace {
@@ -464,9 +466,41 @@ std::string typeName(DWARFDie t, unsigned depth = 0) {
 }
 
 // Reads `size` bytes of a place (registers give their 4 bytes, little-endian).
+// With `valid`, a value described in pieces may be partly known: valid[k] says whether
+// byte k is (the rest print as <optimized out>); without it, all bytes must be known.
 bool readBytes(const Place &p, uint64_t size, const FrameRegisters &regs, const LocalReader &local,
-               std::vector<uint8_t> &bytes, std::string &why) {
+               std::vector<uint8_t> &bytes, std::string &why,
+               std::vector<uint8_t> *valid = nullptr) {
   bytes.assign(size, 0);
+  if (valid)
+    valid->assign(size, 1);
+  if (p.kind == Place::Pieces) {
+    if (size > (1u << 16)) {
+      why = "<too large to print>";
+      return false;
+    }
+    std::vector<uint8_t> known(size, 0);
+    uint64_t at = 0;
+    for (const auto &[piece, pieceSize] : p.pieces) {
+      std::vector<uint8_t> part;
+      std::string partWhy;
+      // A register or a value holds at most 4 bytes of the piece.
+      uint32_t take = piece.kind == Place::Memory ? pieceSize : std::min<uint32_t>(pieceSize, 4);
+      bool ok = piece.kind != Place::None && readBytes(piece, take, regs, local, part, partWhy);
+      for (uint32_t k = 0; k < pieceSize && at < size; ++k, ++at) {
+        known[at] = ok && k < part.size();
+        bytes[at] = known[at] ? part[k] : 0;
+      }
+    }
+    bool all = std::all_of(known.begin(), known.end(), [](uint8_t b) { return b; });
+    if (!all && !valid) {
+      why = "<optimized out>";
+      return false;
+    }
+    if (valid)
+      *valid = known;
+    return true;
+  }
   if (p.kind == Place::Register || p.kind == Place::Value) {
     uint32_t v = p.where;
     if (p.kind == Place::Register) {
@@ -533,10 +567,17 @@ std::string formatScalar(uint64_t raw, uint64_t size, unsigned encoding, char fo
 }
 
 std::string formatBytes(DWARFDie type, const uint8_t *bytes, uint64_t size, char format,
-                        unsigned depth) {
+                        unsigned depth, const uint8_t *valid = nullptr) {
   DWARFDie t = stripType(type);
   if (depth > 4)
     return "{...}";
+  DWARFDie bare = t;
+  bool aggregate = bare.isValid() && (bare.getTag() == dw::DW_TAG_structure_type ||
+                                      bare.getTag() == dw::DW_TAG_class_type ||
+                                      bare.getTag() == dw::DW_TAG_union_type ||
+                                      bare.getTag() == dw::DW_TAG_array_type);
+  if (valid && !aggregate && !std::all_of(valid, valid + size, [](uint8_t b) { return b; }))
+    return "<optimized out>";
   auto scalar = [&](unsigned encoding) {
     uint64_t raw = 0;
     std::memcpy(&raw, bytes, std::min<uint64_t>(size, 8));
@@ -582,7 +623,9 @@ std::string formatBytes(DWARFDie type, const uint8_t *bytes, uint64_t size, char
       first = false;
       const char *n = m.getShortName();
       s += std::string(n ? n : "?") + " = ";
-      s += off + ms <= size ? formatBytes(mt, bytes + off, ms, format, depth + 1) : "?";
+      s += off + ms <= size ? formatBytes(mt, bytes + off, ms, format, depth + 1,
+                                          valid ? valid + off : nullptr)
+                            : "?";
     }
     return s + "}";
   }
@@ -594,7 +637,8 @@ std::string formatBytes(DWARFDie type, const uint8_t *bytes, uint64_t size, char
     std::string s = "{";
     uint64_t n = size / es;
     for (uint64_t k = 0; k < n && k < 32; ++k)
-      s += (k ? ", " : "") + formatBytes(et, bytes + k * es, es, format, depth + 1);
+      s += (k ? ", " : "") + formatBytes(et, bytes + k * es, es, format, depth + 1,
+                                         valid ? valid + k * es : nullptr);
     return s + (n > 32 ? ", ...}" : "}");
   }
   default:
@@ -619,21 +663,41 @@ Place evaluateExpression(llvm::ArrayRef<uint8_t> expr, const llvm::DWARFUnit &un
     v = regs.value[r];
     return true;
   };
+  std::optional<uint32_t> inRegister;
+  std::vector<std::pair<Place, uint32_t>> pieces;
   for (const auto &op : e) {
     if (op.isError()) {
       p.why = "<not available: malformed location>";
       return p;
     }
     uint8_t code = op.getCode();
+    if (code == dw::DW_OP_piece) {
+      // The bytes described so far (a register, a value, memory, or nothing: optimised out).
+      Place piece;
+      if (inRegister) {
+        piece.kind = Place::Register;
+        piece.where = *inRegister;
+      } else if (!stack.empty()) {
+        piece.kind = isValue ? Place::Value : Place::Memory;
+        piece.where = stack.back();
+      }
+      pieces.push_back({piece, static_cast<uint32_t>(std::min<uint64_t>(op.getRawOperand(0), 64))});
+      inRegister.reset();
+      stack.clear();
+      isValue = false;
+      continue;
+    }
+    if (inRegister || isValue) {
+      p.why = "<not available: unsupported location>";
+      return p;
+    }
     if (code >= dw::DW_OP_reg0 && code <= dw::DW_OP_reg31) {
-      p.kind = Place::Register;
-      p.where = code - dw::DW_OP_reg0;
-      return p; // a piece after it would be a multi-register value: first one only
+      inRegister = code - dw::DW_OP_reg0;
+      continue;
     }
     if (code == dw::DW_OP_regx) {
-      p.kind = Place::Register;
-      p.where = static_cast<uint32_t>(op.getRawOperand(0));
-      return p;
+      inRegister = static_cast<uint32_t>(op.getRawOperand(0));
+      continue;
     }
     if (code >= dw::DW_OP_breg0 && code <= dw::DW_OP_breg31) {
       uint32_t v;
@@ -712,8 +776,6 @@ Place evaluateExpression(llvm::ArrayRef<uint8_t> expr, const llvm::DWARFUnit &un
     case dw::DW_OP_stack_value:
       isValue = true;
       break;
-    case dw::DW_OP_piece:
-      break; // the first piece is the value (see docs/debugger.md)
     case dw::DW_OP_entry_value:
     case dw::DW_OP_GNU_entry_value:
       p.why = "<optimized out>";
@@ -722,8 +784,16 @@ Place evaluateExpression(llvm::ArrayRef<uint8_t> expr, const llvm::DWARFUnit &un
       p.why = std::string("<not available: ") + std::string(dw::OperationEncodingString(code)) + ">";
       return p;
     }
-    if (isValue)
-      break;
+  }
+  if (!pieces.empty()) {
+    p.kind = Place::Pieces;
+    p.pieces = std::move(pieces);
+    return p;
+  }
+  if (inRegister) {
+    p.kind = Place::Register;
+    p.where = *inRegister;
+    return p;
   }
   if (stack.empty()) {
     p.why = expr.empty() ? "<optimized out>" : "<not available>";
@@ -875,8 +945,9 @@ std::vector<Variable> ProgramInfo::variables(const Frame &frame, const LocalRead
     std::vector<uint8_t> bytes;
     std::string why;
     uint64_t size = typeSize(type);
-    if (readBytes(p, size, frame.regs, local, bytes, why))
-      v.text = formatBytes(type, bytes.data(), size, 0, 0);
+    std::vector<uint8_t> valid;
+    if (readBytes(p, size, frame.regs, local, bytes, why, &valid))
+      v.text = formatBytes(type, bytes.data(), size, 0, 0, valid.data());
     else
       v.text = why;
     out.push_back(std::move(v));
@@ -1172,9 +1243,10 @@ std::string ProgramInfo::evaluate(const std::string &expression, const Frame &fr
     uint64_t size = typeSize(v.type);
     std::vector<uint8_t> bytes;
     std::string why;
-    if (!readBytes(v.place, size, frame.regs, local, bytes, why))
+    std::vector<uint8_t> valid;
+    if (!readBytes(v.place, size, frame.regs, local, bytes, why, &valid))
       return why;
-    return formatBytes(v.type, bytes.data(), size, format, 0);
+    return formatBytes(v.type, bytes.data(), size, format, 0, valid.data());
   } catch (const ExprError &e) {
     throw std::runtime_error(e.what());
   }
