@@ -1,14 +1,18 @@
-// Speed of the cycle-level model (docs/timing.md "Speed"): the builder-made ray
-// caster (primary and shadow rays) on the Cornell box, 32 TMs x 32 TPs, 4
+// Speed of the cycle-level model (docs/timing.md "Speed"): ray casts
+// (primary and shadow rays) of the Cornell box on 32 TMs x 32 TPs, 4
 // instruction caches x 16 banks per TM (simtrax's course configuration), with 1
-// and 2 host threads. Checks that cycles, statistics and the image are the same
-// for both and that the image is the functional simulator's. Run: ninja
-// bench-timing (or build/bin/trax-bench-timing [width height [config-file|-
-// [host-threads]]]).
+// and 2 host threads. Two programs: samples/cornell compiled by trax-cc (when
+// the build has trax-cc; BVH traversal, Lambert + Phong shading) and the
+// builder-made ray caster (RayCastProgram.cpp). Checks that cycles, statistics
+// and the image are the same for both thread counts and that the image is the
+// functional simulator's. Run: ninja bench-timing (or
+// build/bin/trax-bench-timing [width height [config-file|- [host-threads
+// [cornell|builder]]]]).
 #include "RayCastProgram.h"
 
 #include "trax/scene/SceneMemory.h"
 #include "trax/sim/Machine.h"
+#include "trax/sim/Program.h"
 #include "trax/timing/TimingMachine.h"
 
 #include <algorithm>
@@ -22,7 +26,8 @@ using namespace trax;
 namespace {
 
 MemoryImage cornellImage(uint32_t width, uint32_t height,
-                         const sim::ChipConfig &chip) {
+                         const sim::ChipConfig &chip,
+                         const sim::Program &program) {
   MemoryImage image;
   sim::addFrameBuffer(image, width, height, chip.tms);
   scene::SceneOptions options;
@@ -35,25 +40,21 @@ MemoryImage cornellImage(uint32_t width, uint32_t height,
   options.numTMs = static_cast<int>(chip.tms);
   options.numThreads = static_cast<int>(chip.tms * chip.tps);
   options.memoryWords = chip.globalWords;
+  options.slotsRead = program.slotMask; // as trax-sim does
   scene::addSceneParts(options, image);
   return image;
 }
 
 } // namespace
 
-int main(int argc, char **argv) {
-  const uint32_t width = argc > 1 ? std::atoi(argv[1]) : 128;
-  const uint32_t height = argc > 2 ? std::atoi(argv[2]) : 128;
-  timing::TimingConfig config;
-  if (argc > 3 && std::string(argv[3]) != "-") {
-    config = timing::loadTimingConfigFile(argv[3]);
-  } else {
-    config.icache = {4, 16, 2};
-  }
+// Runs `program` on the functional simulator, then on the cycle-level model
+// for each host-thread count; prints a row per run. Returns non-zero when an
+// image or the statistics disagree.
+int runWorkload(const char *title, const sim::Program &program, uint32_t width,
+                uint32_t height, const timing::TimingConfig &config,
+                const std::vector<unsigned> &threadCounts) {
   sim::ChipConfig chip; // 32 x 32
-  const sim::Program program =
-      timing::bench::rayCastProgram().program("raycast");
-  const MemoryImage image = cornellImage(width, height, chip);
+  const MemoryImage image = cornellImage(width, height, chip, program);
   const uint32_t fb = image.slot(TRAX_START_FB), fbWords = width * height * 3;
 
   std::vector<uint32_t> reference(fbWords);
@@ -68,18 +69,14 @@ int main(int argc, char **argv) {
     for (uint32_t k = 0; k < fbWords; ++k)
       reference[k] = functional.readGlobal(fb + k);
   }
-  std::printf(
-      "ray cast (primary + shadow) of the Cornell box, %ux%u, %u TMs x %u TPs, "
-      "%u icaches x %u banks per TM, %s DRAM\n",
-      width, height, chip.tms, chip.tps, config.icache.count,
-      config.icache.banks, config.dram.flat ? "flat" : "banked");
+  std::printf("%s, %ux%u, %u TMs x %u TPs, %u icaches x %u banks per TM, %s "
+              "DRAM\n",
+              title, width, height, chip.tms, chip.tps, config.icache.count,
+              config.icache.banks, config.dram.flat ? "flat" : "banked");
   std::printf("%-13s %12s %14s %10s %10s %12s %14s\n", "host threads", "cycles",
               "instructions", "wall s", "CPU s", "M instr/s", "M instr/CPU-s");
   int status = 0;
   std::optional<nlohmann::json> first;
-  std::vector<unsigned> threadCounts{1, 2};
-  if (argc > 4)
-    threadCounts = {static_cast<unsigned>(std::atoi(argv[4]))};
   for (unsigned threads : threadCounts) {
     chip.hostThreads = threads;
     timing::TimingMachine machine(program, chip, config, image);
@@ -116,5 +113,39 @@ int main(int argc, char **argv) {
       status = 1;
     }
   }
+  return status;
+}
+
+int main(int argc, char **argv) {
+  const uint32_t width = argc > 1 ? std::atoi(argv[1]) : 128;
+  const uint32_t height = argc > 2 ? std::atoi(argv[2]) : 128;
+  timing::TimingConfig config;
+  if (argc > 3 && std::string(argv[3]) != "-") {
+    config = timing::loadTimingConfigFile(argv[3]);
+  } else {
+    config.icache = {4, 16, 2};
+  }
+  std::vector<unsigned> threadCounts{1, 2};
+  if (argc > 4)
+    threadCounts = {static_cast<unsigned>(std::atoi(argv[4]))};
+  const std::string only = argc > 5 ? argv[5] : "";
+  int status = 0;
+#ifdef TRAX_CORNELL_ELF
+  if (only.empty() || only == "cornell")
+    status |= runWorkload("samples/cornell (built by trax-cc) ray cast of the "
+                          "Cornell box",
+                          sim::loadProgramFile(TRAX_CORNELL_ELF), width, height,
+                          config, threadCounts);
+#else
+  if (only == "cornell") {
+    std::fprintf(stderr, "this build has no trax-cc: no samples/cornell\n");
+    return 2;
+  }
+#endif
+  if (only.empty() || only == "builder")
+    status |= runWorkload(
+        "builder-made ray cast (primary + shadow) of the Cornell box",
+        timing::bench::rayCastProgram().program("raycast"), width, height,
+        config, threadCounts);
   return status;
 }
