@@ -53,7 +53,7 @@ Color shade(const trax::rt::selected::Bvh &bvh, const Ray &ray) {
   real distance = toLight.length();
   Vector l = toLight * (real(1) / distance);
   real lambert = n.dot(l);
-  if (lambert <= 0)
+  if (!(lambert > 0)) // also NaN: a light exactly at p (tests/stress/nonfinite)
     return color;
   Point origin = trax::rt::selected::offsetRayOrigin(p, n);
   if (bvh.anyHit(Ray{origin, l}, 0, (light - origin).length()))
