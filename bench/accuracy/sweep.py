@@ -110,9 +110,14 @@ def sweep_points(sample):
         Point("chip-flat-memory", config="flat-memory"),
     ]
     if sample.path_traced:
-        points += [Point(f"spp{s}", spp=s) for s in (1, 16)]
-        points += [Point(f"depth{d}", depth=d) for d in (1, 2, 5)]
+        points += path_knob_points()
     return points
+
+
+def path_knob_points():
+    """The path tracer's samples per pixel and ray depth, which change the image itself."""
+    return [Point(f"spp{s}", spp=s) for s in (1, 16)] + \
+        [Point(f"depth{d}", depth=d) for d in (1, 2, 5)]
 
 
 def quick_points():
@@ -233,8 +238,8 @@ def same_image(row):
     chip: the compile modes and formula variants, whose front the CSV marks. Chip
     configurations change only the frame time; samples per pixel and depth change the image
     itself (their trade-off is the converged panel's)."""
-    return row["config"] == "default" and row["point"] not in ("spp1", "spp16", "depth1",
-                                                                "depth2", "depth5")
+    knobs = {p.name for p in path_knob_points()}
+    return row["config"] == "default" and row["point"] not in knobs
 
 
 def mark_pareto(rows, key="rmse", column="pareto", eligible=same_image):
