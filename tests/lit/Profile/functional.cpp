@@ -5,6 +5,7 @@
 // REQUIRES: trax-cc, trax-sim
 // RUN: rm -rf %t && mkdir -p %t
 // RUN: trax-cc -g -O1 %S/Inputs/hot.cpp -o %t/hot.elf
+// RUN: llvm-dwarfdump --debug-info %t/hot.elf 2> /dev/null | FileCheck %s --check-prefix=DWARF5
 // RUN: trax-sim %t/hot.elf --tms 1 --tps 4 --host-threads 1 --profile %t/p1.json --stats %t/s1.json > /dev/null 2> %t/summary.txt
 // RUN: FileCheck %s --check-prefix=SUMMARY < %t/summary.txt
 // RUN: %python %S/Inputs/check_profile.py %t/p1.json %t/s1.json --hot-loop | FileCheck %s --check-prefix=CONSISTENT
@@ -45,6 +46,9 @@
 // FOLDED: _start;trax_main;cold {{[0-9]+$}}
 // FOLDED: _start;trax_main;hot {{[0-9]+$}}
 // FOLDED-NEXT: _start;trax_main;hot;mix {{[0-9]+$}}
+
+// The profiler reads what trax-cc -g emits: DWARF 5.
+// DWARF5: Compile Unit: {{.*}}version = 0x0005
 
 // JSON: "mode": "functional"
 // JSON: "weight": "instructions"
