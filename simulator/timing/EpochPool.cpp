@@ -29,7 +29,7 @@ void EpochPool::claim(uint64_t epoch) {
   uint64_t t = ticket_.load(std::memory_order_acquire);
   for (;;) {
     if ((t >> 32) != epoch ||
-        (t & 0xffffffffu) >= count_.load(std::memory_order_relaxed))
+        (t & 0xffffffffu) >= count_.load(std::memory_order_seq_cst))
       return;
     if (!ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel,
                                        std::memory_order_acquire))
@@ -47,12 +47,15 @@ void EpochPool::run(uint32_t count, const std::function<void(uint32_t)> &item) {
       item(k);
     return;
   }
-  // The previous epoch is complete (done_ == its count), so nobody reads these
-  // now.
-  count_.store(count, std::memory_order_relaxed);
+  // The previous epoch is complete (done_ == its count), but a worker may still
+  // hold its last ticket and be about to compare it with count_. Close the
+  // ticket first (a new epoch with no item left), so that a claim with the old
+  // ticket fails even if it reads the new count.
+  ++epoch_;
+  ticket_.store((epoch_ << 32) | 0xffffffffu, std::memory_order_seq_cst);
+  count_.store(count, std::memory_order_seq_cst);
   item_.store(&item, std::memory_order_relaxed);
   done_.store(0, std::memory_order_relaxed);
-  ++epoch_;
   ticket_.store(epoch_ << 32, std::memory_order_release);
   claim(epoch_);
   waitUntil([&] { return done_.load(std::memory_order_acquire) == count; });
@@ -63,8 +66,10 @@ void EpochPool::workerLoop() {
   for (;;) {
     uint64_t epoch = 0;
     waitUntil([&] {
-      epoch = ticket_.load(std::memory_order_acquire) >> 32;
-      return epoch != seen || stop_.load(std::memory_order_acquire);
+      const uint64_t t = ticket_.load(std::memory_order_acquire);
+      epoch = t >> 32;
+      const bool open = (t & 0xffffffffu) != 0xffffffffu; // not being set up
+      return (open && epoch != seen) || stop_.load(std::memory_order_acquire);
     });
     if (stop_.load(std::memory_order_acquire))
       return;
