@@ -42,22 +42,27 @@ uint64_t DramModel::access(uint32_t lineAddress, uint64_t arrival,
   }
   Bank &bank = banks_[size_t(channel) * config_.banksPerChannel + bankIndex];
   const uint64_t start = std::max(arrival + controller_, bank.readyAt);
-  uint64_t columnDone;
+  // The column command (read or write) follows the precharge and activate the
+  // row needs; its data move tCAS later, after the channel bus's previous
+  // burst.
+  uint64_t column;
   if (bank.openRow == row) {
     ++s.rowHits;
-    columnDone = start + cas_;
+    column = start;
   } else if (bank.openRow < 0) {
     ++s.rowEmpty;
-    columnDone = start + rcd_ + cas_;
+    column = start + rcd_;
   } else {
     ++s.rowConflicts;
-    columnDone = start + rp_ + rcd_ + cas_;
+    column = start + rp_ + rcd_;
   }
   bank.openRow = row;
-  const uint64_t busStart = std::max(columnDone, busFreeAt_[channel]);
+  const uint64_t busStart = std::max(column + cas_, busFreeAt_[channel]);
   busFreeAt_[channel] = busStart + burst_;
-  bank.readyAt =
-      busStart; // the bank takes its next column command once its data move
+  // Column commands to an open row pipeline: the next may follow one burst
+  // (tCCD = BL/2 clocks for DDR3's BL8) after this one, so a stream of row hits
+  // moves data at the bus's peak rate.
+  bank.readyAt = column + burst_;
   s.busyCycles += burst_;
   const uint64_t done = busStart + burst_;
   if (isWrite) {

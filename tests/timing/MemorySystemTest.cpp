@@ -23,12 +23,13 @@ TEST(Dram, DefaultTimingsInCycles) {
 TEST(Dram, RowHitEmptyAndConflict) {
   DramConfig c; // 4 channels, 8 banks, 4 KiB rows: 64 lines per row
   DramModel d(c, 64, 1.0);
-  // Line 0: channel 0, bank 0, row 0, closed: 60 + 14 + 14 = 88, data after 5
-  // more.
+  // Line 0: channel 0, bank 0, row 0, closed: activate at 60, column command at
+  // 60 + 14 = 74, data from 74 + 14 = 88 for 5 cycles.
   EXPECT_EQ(d.read(0, 0), 93u);
-  // Line 4: channel 0, the same row: a row hit, but the bank is busy until its
-  // data moved (88): 88 + 14 = 102, bus free at 93: data at 107.
-  EXPECT_EQ(d.read(4, 10), 107u);
+  // Line 4: channel 0, the same row: a row hit. The bank takes the next column
+  // command one burst after the last (74 + 5 = 79, later than 10 + 60): data
+  // from 79 + 14 = 93, when the bus is free again: done at 98.
+  EXPECT_EQ(d.read(4, 10), 98u);
   // Line 4 * 64 * 8 = 2048: channel 0, bank 0, row 1: a conflict. Arrives 1000:
   // 1060 + 14 + 14 + 14 = 1102, data at 1107.
   EXPECT_EQ(d.read(2048, 1000), 1107u);
@@ -40,7 +41,7 @@ TEST(Dram, RowHitEmptyAndConflict) {
   EXPECT_EQ(ch[0].rowEmpty, 1u);
   EXPECT_EQ(ch[0].rowConflicts, 1u);
   EXPECT_EQ(ch[1].rowEmpty, 1u);
-  EXPECT_EQ(ch[0].readLatencySum, 93u + 97u + 107u);
+  EXPECT_EQ(ch[0].readLatencySum, 93u + 88u + 107u);
 }
 
 TEST(Dram, BandwidthLimitsAStream) {
@@ -51,9 +52,35 @@ TEST(Dram, BandwidthLimitsAStream) {
   uint64_t last = 0;
   for (uint32_t line = 0; line < 40; ++line)
     last = std::max(last, d.read(line, 0));
-  // First: 93; then each next one on the same channel 14 (tCAS) after the
-  // previous bus start.
-  EXPECT_EQ(last, 93u + 9 * 14);
+  // First: 93; then each next one on the same channel one burst later (column
+  // commands to the open row pipeline, tCCD = one burst).
+  EXPECT_EQ(last, 93u + 9 * 5);
+}
+
+TEST(Dram, CalibratedLatenciesAndPeakBandwidth) {
+  // The defaults are DDR3-1600 11-11-11 (JEDEC speed bin DDR3-1600K: tCK 1.25
+  // ns, CL = tRCD = tRP = 11 tCK = 13.75 ns, BL8), a 64-bit channel at 1600
+  // MT/s (12.8 GB/s), four channels, plus our 60 ns controller and
+  // interconnect. At 1 GHz an idle read of a line takes, to its last byte:
+  DramModel d(DramConfig{}, 64, 1.0);
+  EXPECT_EQ(d.read(0, 0), 60u + 14 + 14 + 5); // closed row: tRCD + CL + burst
+  EXPECT_EQ(d.read(4, 1000), 1000u + 60 + 14 + 5); // open-row hit: CL + burst
+  EXPECT_EQ(d.read(4 * 64 * 8, 2000),
+            2000u + 60 + 14 + 14 + 14 + 5); // row conflict: tRP + tRCD + CL
+  // Peak bandwidth: 4000 consecutive lines (1000 per channel, crossing rows
+  // and banks) requested at once come back one burst apart on every channel
+  // after the first: 4000 x 64 bytes in 1000 bursts of 5 cycles = 51.2 bytes
+  // per cycle = 4 x 12.8 GB/s at 1 GHz.
+  DramModel s(DramConfig{}, 64, 1.0);
+  uint64_t first = ~0ull, last = 0;
+  for (uint32_t line = 0; line < 4000; ++line) {
+    const uint64_t done = s.read(line, 0);
+    first = std::min(first, done);
+    last = std::max(last, done);
+  }
+  EXPECT_EQ(first, 93u);
+  EXPECT_EQ(last, 93u + 999 * 5);
+  EXPECT_DOUBLE_EQ(4000.0 * 64 / double(last - first + 5), 51.2);
 }
 
 TEST(Dram, FlatLatency) {
