@@ -93,6 +93,14 @@ void TimingConfig::validate() const {
     throw TimingConfigError(
         "ICACHE needs 1 to 1024 caches, 1 to 1024 banks (65536 in all) and "
         "1 to 255 fetches per bank");
+  if (icache.capacityWords &&
+      (!isPowerOfTwo(icache.capacityWords) || icache.log2LineWords > 10 ||
+       icache.capacityWords < (1u << icache.log2LineWords) ||
+       icache.missLatency == 0))
+    throw TimingConfigError(
+        "ICACHE capacity " + std::to_string(icache.capacityWords) +
+        " words must be a power of two of at least one line, and the miss "
+        "latency at least 1 cycle");
   if (atomicLatency == 0 || barrierLatency == 0)
     throw TimingConfigError(
         "ATOMIC and BARRIER latencies must be at least 1 cycle");
@@ -218,11 +226,22 @@ void parseTimingConfig(std::string_view text, const std::string &name,
       // simtrax's stream memory does not exist on TRaX chips; accepted and
       // ignored.
     } else if (key == "ICACHE") {
-      l.arity(4, 4, "ICACHE caches-per-TM banks fetches-per-bank-per-cycle");
+      l.arity(4, 7,
+              "ICACHE caches-per-TM banks fetches-per-bank-per-cycle "
+              "[capacity-words [log2-line-words [miss-latency]]]");
       config.icache.count = static_cast<uint32_t>(l.integer(1, 1, 1024));
       config.icache.banks = static_cast<uint32_t>(l.integer(2, 1, 1024));
       config.icache.fetchesPerBank =
           static_cast<uint32_t>(l.integer(3, 1, 255));
+      if (l.size() > 4)
+        config.icache.capacityWords =
+            static_cast<uint32_t>(l.integer(4, 0, 1u << 30));
+      if (l.size() > 5)
+        config.icache.log2LineWords =
+            static_cast<uint32_t>(l.integer(5, 0, 10));
+      if (l.size() > 6)
+        config.icache.missLatency =
+            static_cast<uint32_t>(l.integer(6, 1, 100000));
     } else if (key == "DRAM") {
       if (l.size() == 2 && l.words[1] == "flat") {
         config.dram.flat = true;

@@ -52,18 +52,19 @@ enum class Stall : uint8_t {
   BankConflict,
   Unit,
   Fetch,
-  Sync
+  Sync,
+  IcacheMiss
 };
 // A stall's public cause (PcProfile.h) is its value minus one.
-static_assert(unsigned(Stall::Dependence) - 1 ==
-                  unsigned(StallCause::Dependence) &&
-              unsigned(Stall::Memory) - 1 == unsigned(StallCause::Memory) &&
-              unsigned(Stall::BankConflict) - 1 ==
-                  unsigned(StallCause::BankConflict) &&
-              unsigned(Stall::Unit) - 1 == unsigned(StallCause::Unit) &&
-              unsigned(Stall::Fetch) - 1 == unsigned(StallCause::Fetch) &&
-              unsigned(Stall::Sync) - 1 == unsigned(StallCause::Sync) &&
-              unsigned(Stall::Sync) == NumStallCauses);
+static_assert(
+    unsigned(Stall::Dependence) - 1 == unsigned(StallCause::Dependence) &&
+    unsigned(Stall::Memory) - 1 == unsigned(StallCause::Memory) &&
+    unsigned(Stall::BankConflict) - 1 == unsigned(StallCause::BankConflict) &&
+    unsigned(Stall::Unit) - 1 == unsigned(StallCause::Unit) &&
+    unsigned(Stall::Fetch) - 1 == unsigned(StallCause::Fetch) &&
+    unsigned(Stall::Sync) - 1 == unsigned(StallCause::Sync) &&
+    unsigned(Stall::IcacheMiss) - 1 == unsigned(StallCause::IcacheMiss) &&
+    unsigned(Stall::IcacheMiss) == NumStallCauses);
 
 struct Tp {
   ThreadState *t = nullptr;
@@ -71,6 +72,7 @@ struct Tp {
       0; // t->pc, mirrored so that a failed issue attempt does not touch *t
   uint32_t fetchBase =
       0; // this TP's instruction cache's first bank in Tm::fetchUsed
+  uint32_t icacheBase = 0; // its first line slot in Tm::icacheLine
   uint64_t stallSince = 0;
   Stall stall = Stall::None;
   uint16_t stallDetail = 0; // producing op or unit
@@ -136,6 +138,10 @@ struct Tm {
   CacheTags l1;
   std::vector<uint32_t> l1BankLine; // line + 1 read by each bank this cycle
   std::vector<uint8_t> fetchUsed;   // per icache bank, this cycle
+  // Instruction caches with a capacity: per line slot, the line held + 1 (0:
+  // empty) and the cycle its fill completes.
+  std::vector<uint32_t> icacheLine;
+  std::vector<uint64_t> icacheReady;
   std::array<uint32_t, NumUnits> unitUsed{};
   // Shared-resource requests not resolved yet, in issue order (numbered from
   // firstRequest), the registers waiting for them and the sync requests.
@@ -265,7 +271,8 @@ struct TimingMachine::Impl {
   uint32_t doneThreads_ = 0;
   uint32_t log2LineWords_ = 4;
   uint32_t fetchesPerBank_ = 1;
-  uint32_t lookahead_ = 1; // TimingConfig::minimumSharedLatency()
+  uint32_t lookahead_ = 1;   // TimingConfig::minimumSharedLatency()
+  uint32_t icacheLines_ = 0; // per instruction cache; 0: they never miss
   std::array<uint32_t, NumUnits>
       unitCount_{}; // pooled units per TM; unlimited for the others
   std::vector<MemRequest> memoryBatch_; // the serial phase's buffers, reused
@@ -322,6 +329,8 @@ TimingMachine::Impl::Impl(const sim::Program &program,
 
   fetchesPerBank_ = config_.icache.fetchesPerBank;
   lookahead_ = config_.minimumSharedLatency();
+  if (config_.icache.capacityWords)
+    icacheLines_ = config_.icache.capacityWords >> config_.icache.log2LineWords;
   for (unsigned u = 0; u < NumUnits; ++u)
     unitCount_[u] = config_.units[u].count;
   log2LineWords_ =
@@ -343,10 +352,13 @@ TimingMachine::Impl::Impl(const sim::Program &program,
       tm.tps[p].t = &threads_[size_t(m) * chip.tps + p];
       tm.tps[p].pc = tm.tps[p].t->pc;
       tm.tps[p].fetchBase = (p % config_.icache.count) * config_.icache.banks;
+      tm.tps[p].icacheBase = (p % config_.icache.count) * icacheLines_;
     }
     tm.l1BankLine.assign(l1.banks, 0);
     tm.fetchUsed.assign(size_t(config_.icache.count) * config_.icache.banks, 0);
     tm.fetchWaiters.assign(tm.fetchUsed.size(), 0);
+    tm.icacheLine.assign(size_t(config_.icache.count) * icacheLines_, 0);
+    tm.icacheReady.assign(tm.icacheLine.size(), 0);
   }
   tmsPerL2_ = (chip.tms + chip.numL2s - 1) / chip.numL2s;
   for (uint32_t k = 0; k < chip.numL2s; ++k) {
@@ -386,6 +398,9 @@ inline void TimingMachine::Impl::charge(Tp &tp, uint64_t now, TmStats &s,
     break;
   case Stall::Sync:
     s.syncStalls += cycles;
+    break;
+  case Stall::IcacheMiss:
+    s.icacheMissStalls += cycles;
     break;
   }
   tp.stall = Stall::None;
@@ -431,6 +446,7 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   if constexpr (Profiled)
     if (!tm.profile.empty())
       row = &tm.profile[pc];
+  const Stall before = tp.stall;
   charge(tp, now, s, row);
 
   // Scoreboard: every source, and the destination (no two writes of a register
@@ -465,6 +481,29 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     wake = now + 1;
     return filled;
   }
+  // Instruction cache (when it has a capacity): a word whose line is absent
+  // starts a fill of the line; the TP (and any other TP of the cache that
+  // needs the line) waits for it.
+  bool waitedForOtherFill = false;
+  if (icacheLines_) {
+    const uint32_t iline = pc >> config_.icache.log2LineWords;
+    const size_t k = tp.icacheBase + (iline & (icacheLines_ - 1));
+    if (tm.icacheLine[k] != iline + 1) {
+      tm.icacheLine[k] = iline + 1;
+      tm.icacheReady[k] = now + config_.icache.missLatency;
+      ++s.icache.misses;
+    } else if (tm.icacheReady[k] > now && before != Stall::IcacheMiss) {
+      waitedForOtherFill = true;
+    }
+    if (tm.icacheReady[k] > now) {
+      if (waitedForOtherFill)
+        ++s.icache.hitUnderMiss;
+      tp.stall = Stall::IcacheMiss;
+      tp.stallSince = now;
+      wake = tm.icacheReady[k];
+      return filled;
+    }
+  }
   const DecodedInsn &d = ctx_.code[pc];
   uint32_t line = 0;
   if (ti.kind == Kind::LoadGlobal && config_.l1.enabled) {
@@ -483,6 +522,11 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   }
 
   // Issue.
+  if (icacheLines_) {
+    ++s.icache.accesses;
+    if (before != Stall::IcacheMiss)
+      ++s.icache.hits;
+  }
   if (++fetch == ic.fetchesPerBank)
     filled.fetch = static_cast<uint16_t>(tp.fetchBase + ti.fetchBank);
   if (ti.pooled && ++tm.unitUsed[ti.unit] == unitCount_[ti.unit])

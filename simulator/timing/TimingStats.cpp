@@ -21,13 +21,16 @@ TmStats &TmStats::operator+=(const TmStats &o) {
   bankConflictStalls += o.bankConflictStalls;
   fetchStalls += o.fetchStalls;
   syncStalls += o.syncStalls;
+  icacheMissStalls += o.icacheMissStalls;
   haltedCycles += o.haltedCycles;
   l1 += o.l1;
+  icache += o.icache;
   return *this;
 }
 
 uint64_t TmStats::stallCycles() const {
-  uint64_t s = memoryStalls + bankConflictStalls + fetchStalls + syncStalls;
+  uint64_t s = memoryStalls + bankConflictStalls + fetchStalls + syncStalls +
+               icacheMissStalls;
   for (uint64_t v : dependenceStalls)
     s += v;
   for (uint64_t v : unitStalls)
@@ -128,14 +131,14 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
     unit += v;
   line("timing: thread-cycles: %.1f%% issued, %.1f%% data dependence, %.1f%% "
        "memory, %.1f%% "
-       "functional units, %.1f%% instruction fetch, %.1f%% L1 bank conflicts, "
-       "%.1f%% sync, "
-       "%.1f%% halted\n",
+       "functional units, %.1f%% instruction fetch, %.1f%% instruction-cache "
+       "misses, %.1f%% L1 bank conflicts, %.1f%% sync, %.1f%% halted\n",
        100 * ratio(s.total.issued, threadCycles),
        100 * ratio(dep, threadCycles),
        100 * ratio(s.total.memoryStalls, threadCycles),
        100 * ratio(unit, threadCycles),
        100 * ratio(s.total.fetchStalls, threadCycles),
+       100 * ratio(s.total.icacheMissStalls, threadCycles),
        100 * ratio(s.total.bankConflictStalls, threadCycles),
        100 * ratio(s.total.syncStalls, threadCycles),
        100 * ratio(s.total.haltedCycles, threadCycles));
@@ -168,6 +171,15 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
        (unsigned long long)l1.accesses, 100 * ratio(l1.hits, l1.accesses),
        (unsigned long long)l1.hitUnderMiss, (unsigned long long)l1.misses,
        (unsigned long long)l1.bankConflicts, (unsigned long long)l1.stores);
+  const CacheStats &ic = s.total.icache;
+  if (config.icache.capacityWords)
+    line("timing: instruction caches: %llu fetches, %.1f%% hits, %llu hit "
+         "under miss, %llu misses (%u words each, %u-word lines, %u-cycle "
+         "fills)\n",
+         (unsigned long long)ic.accesses, 100 * ratio(ic.hits, ic.accesses),
+         (unsigned long long)ic.hitUnderMiss, (unsigned long long)ic.misses,
+         config.icache.capacityWords, 1u << config.icache.log2LineWords,
+         config.icache.missLatency);
   for (size_t k = 0; k < s.l2.size(); ++k) {
     const CacheStats &c = s.l2[k];
     line("timing: L2 %zu: %llu accesses, %.1f%% hits, %llu hit under miss, "
@@ -209,8 +221,8 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
     line("; total %.3f mm2, %.3g J, %.3g W\n", area, energy,
          s.cycles ? energy / s.seconds() : 0);
   }
-  line("timing: host: %.3f s, %.2f M instructions/s, %u threads, %llu epochs "
-       "of <= %u cycles\n",
+  line("timing: host: %.3f s, %.2f M instructions/s, %u threads, %llu rounds "
+       "(lookahead %u cycles)\n",
        s.hostSeconds, ratio(s.total.issued, s.hostSeconds) / 1e6, s.hostThreads,
        (unsigned long long)s.epochs, s.lookahead);
   return out;
@@ -259,10 +271,12 @@ nlohmann::json tmJson(const TmStats &t, const TimingStats &s,
                        {"l1_bank_conflict", t.bankConflictStalls},
                        {"functional_unit_by_unit", unitStalls},
                        {"instruction_fetch", t.fetchStalls},
+                       {"icache_miss", t.icacheMissStalls},
                        {"sync", t.syncStalls},
                        {"halted", t.haltedCycles}};
   j["units"] = units;
   j["l1"] = cacheJson(t.l1);
+  j["icache"] = cacheJson(t.icache);
   return j;
 }
 

@@ -108,6 +108,38 @@ TEST(Microbenchmark, InstructionFetchLimitsIssue) {
             10u);
 }
 
+TEST(Microbenchmark, InstructionCacheMisses) {
+  // 8 nops and a halt (words 0-8) through an instruction cache of 16 words in
+  // 4-word lines with 10-cycle fills (ICACHE 1 1 2 16 2 10). Word 0 misses in
+  // c0: issue in 10, words 1-3 in 11-13; word 4 misses in 14: issue in 24,
+  // 25-27; the halt (word 8) misses in 28 and issues in 38: 39 cycles, 3
+  // misses, 3 x 10 cycles waiting.
+  ProgramBuilder p;
+  for (unsigned k = 0; k < 8; ++k)
+    p.i(Op::ADDI, zero, zero, 0);
+  p.halt();
+  auto r = run(p, chip(), config("ICACHE 1 1 2 16 2 10"));
+  ASSERT_FALSE(r.result.fault) << r.result.fault->message;
+  EXPECT_EQ(r.stats().cycles, 39u);
+  EXPECT_EQ(r.stats().total.icacheMissStalls, 30u);
+  EXPECT_EQ(r.stats().total.icache.misses, 3u);
+  EXPECT_EQ(r.stats().total.icache.accesses, 9u);
+  EXPECT_EQ(r.stats().total.icache.hits, 6u);
+  test::expectCyclesAccountedFor(r.stats());
+  // Two TPs on one cache: TP0 (first in c0 and c14, c28) starts each fill, TP1
+  // waits for the same line (hit under miss); both issue together: 39 cycles.
+  auto two = run(p, chip(1, 2),
+                 config("ICACHE 1 1 2 16 2 10\nINTADD 1 2\n"
+                        "BLT 1 2"));
+  EXPECT_EQ(two.stats().cycles, 39u);
+  EXPECT_EQ(two.stats().total.icache.misses, 3u);
+  EXPECT_EQ(two.stats().total.icache.hitUnderMiss, 3u);
+  EXPECT_EQ(two.stats().total.icacheMissStalls, 60u);
+  test::expectCyclesAccountedFor(two.stats());
+  // Without a capacity (the default, simtrax's) nothing misses: 9 cycles.
+  EXPECT_EQ(run(p).stats().cycles, 9u);
+}
+
 TEST(Microbenchmark, L1HitL1MissL2HitAndDram) {
   // Default memory system: L1 latency 1, L2 latency 3, DRAM: controller 60,
   // tRCD 14, tCAS 14 cycles and a 5-cycle burst for a 64-byte line at 12.8

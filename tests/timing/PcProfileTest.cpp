@@ -40,6 +40,7 @@ void expectProfileMatchesStats(const PcProfile &profile, const TimingStats &s) {
   EXPECT_EQ(sum.stall(StallCause::Unit), unit);
   EXPECT_EQ(sum.stall(StallCause::Fetch), s.total.fetchStalls);
   EXPECT_EQ(sum.stall(StallCause::Sync), s.total.syncStalls);
+  EXPECT_EQ(sum.stall(StallCause::IcacheMiss), s.total.icacheMissStalls);
   EXPECT_EQ(profile.cycles, s.cycles);
 }
 
@@ -115,6 +116,25 @@ TEST(PcProfile, SameForOneAndTwoHostThreads) {
     EXPECT_EQ(profiles[0].pcs[pc].issued, profiles[1].pcs[pc].issued);
     EXPECT_EQ(profiles[0].pcs[pc].stalls, profiles[1].pcs[pc].stalls);
   }
+}
+
+TEST(PcProfile, InstructionCacheMissesOnTheWordThatMissed) {
+  // MicrobenchmarkTest's InstructionCacheMisses: words 0, 4 and 8 start a line
+  // and each waits 10 cycles for its fill.
+  ProgramBuilder p;
+  for (unsigned k = 0; k < 8; ++k)
+    p.i(Op::ADDI, zero, zero, 0);
+  p.halt();
+  PcProfile profile;
+  auto r =
+      run(p, chip(), config("ICACHE 1 1 2 16 2 10"), 4, 4, profiling(profile));
+  ASSERT_FALSE(r.result.fault) << r.result.fault->message;
+  for (uint32_t pc = 0; pc < 9; ++pc)
+    EXPECT_EQ(profile.pcs[pc].stall(StallCause::IcacheMiss),
+              pc % 4 == 0 ? 10u : 0u)
+        << "pc " << pc;
+  EXPECT_STREQ(stallCauseName(StallCause::IcacheMiss), "icache-miss");
+  expectProfileMatchesStats(profile, r.stats());
 }
 
 // Counts what the observer hook reports.

@@ -39,14 +39,16 @@ enum class StallCause : uint8_t {
   Unit,         // every functional unit of the instruction's kind was taken
   Fetch,        // the instruction-cache bank had no fetch slot left
   Sync,         // waiting for an atomic's result, a barrier or a semaphore
+  IcacheMiss,   // the instruction's cache line was being filled
 };
-inline constexpr unsigned NumStallCauses = 6;
+inline constexpr unsigned NumStallCauses = 7;
 
 // Short lower-case names ("dependence", "memory", "l1-bank", "unit", "fetch",
-// "sync"), stable: reports and files may use them as keys.
+// "sync", "icache-miss"), stable: reports and files may use them as keys.
 inline const char *stallCauseName(StallCause cause) {
   static constexpr const char *names[NumStallCauses] = {
-      "dependence", "memory", "l1-bank", "unit", "fetch", "sync"};
+      "dependence", "memory", "l1-bank",    "unit",
+      "fetch",      "sync",   "icache-miss"};
   const unsigned k = static_cast<unsigned>(cause);
   return k < NumStallCauses ? names[k] : "unknown";
 }

@@ -63,6 +63,13 @@ struct InstructionCacheConfig {
   uint32_t count = 1; // per TM; TP p fetches from cache p % count
   uint32_t banks = 1; // per cache; word k of .text is in bank k % banks
   uint32_t fetchesPerBank = 2; // fetches per bank per cycle
+  // Capacity and line of each cache (direct mapped) and the cycles a miss takes
+  // to fill its line (a fixed path, not through the data L2:
+  // docs/timing.md). 0 words: the caches never miss (simtrax's, whose caches
+  // hold the whole program).
+  uint32_t capacityWords = 0;
+  uint32_t log2LineWords = 4;
+  uint32_t missLatency = 4; // as long as an L1 miss that hits the L2
 };
 
 struct TimingConfig {

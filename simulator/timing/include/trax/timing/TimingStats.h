@@ -30,9 +30,13 @@ struct TmStats {
       unitStalls{};         // every unit of the kind was taken
   uint64_t fetchStalls = 0; // the instruction-cache bank had no fetch slot left
   uint64_t syncStalls = 0;  // waiting for an atomic, a barrier or a semaphore
-  uint64_t haltedCycles = 0; // after the thread halted (or faulted)
+  uint64_t icacheMissStalls = 0; // waiting for an instruction-cache line
+  uint64_t haltedCycles = 0;     // after the thread halted (or faulted)
   std::array<uint64_t, NumUnits> unitIssues{};
   CacheStats l1;
+  // Instruction caches with a capacity: accesses = issues, misses = line fills,
+  // hit under miss = issues that waited for another TP's fill.
+  CacheStats icache;
   TmStats &operator+=(const TmStats &o);
   uint64_t stallCycles() const;
 };
