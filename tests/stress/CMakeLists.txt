@@ -4,17 +4,49 @@
 # (trax/rt/textbook.hpp) as controls whose known failures are counted. Compiled
 # like tests/rt (TRAX_HOST, no FMA contraction: the rounding trax-sim does).
 # TRAX_STRESS_SCALE (default 1.0) scales the ray counts.
-if(NOT TARGET trax_scene)
-  return()
+if(TARGET trax_scene)
+  add_executable(trax_stress_tests TextbookTest.cpp SphereStressTest.cpp
+    WatertightStressTest.cpp AcneStressTest.cpp NonFiniteStressTest.cpp
+    ${CMAKE_SOURCE_DIR}/tests/rt/HostMemoryForTests.cpp)
+  target_include_directories(trax_stress_tests PRIVATE
+    ${CMAKE_SOURCE_DIR}/runtime/include)
+  target_compile_definitions(trax_stress_tests PRIVATE TRAX_HOST=1
+    TRAX_NO_GLOBAL_MATH=1)
+  target_compile_options(trax_stress_tests PRIVATE -ffp-contract=off)
+  target_link_libraries(trax_stress_tests PRIVATE trax_scene GTest::gtest_main)
+  gtest_discover_tests(trax_stress_tests DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS stress)
 endif()
-add_executable(trax_stress_tests TextbookTest.cpp SphereStressTest.cpp
-  WatertightStressTest.cpp AcneStressTest.cpp NonFiniteStressTest.cpp
-  ${CMAKE_SOURCE_DIR}/tests/rt/HostMemoryForTests.cpp)
-target_include_directories(trax_stress_tests PRIVATE
-  ${CMAKE_SOURCE_DIR}/runtime/include)
-target_compile_definitions(trax_stress_tests PRIVATE TRAX_HOST=1
-  TRAX_NO_GLOBAL_MATH=1)
-target_compile_options(trax_stress_tests PRIVATE -ffp-contract=off)
-target_link_libraries(trax_stress_tests PRIVATE trax_scene GTest::gtest_main)
-gtest_discover_tests(trax_stress_tests DISCOVERY_TIMEOUT 30
-  PROPERTIES LABELS stress)
+
+# The cornell sample's shading fed degenerate triangles, lights at shaded points and
+# axis-aligned rays (nonfinite/), built by trax-cc for the host and for TRaX like the samples;
+# no colour and no frame-buffer word may be NaN or infinite, and trax-sim must agree.
+if(TARGET trax-cc AND TARGET Python3::Interpreter)
+  include(${CMAKE_SOURCE_DIR}/cmake/TRaXFunctions.cmake)
+  set(TRAX_CC $<TARGET_FILE:trax-cc>)
+  file(GLOB_RECURSE stress_runtime_headers CONFIGURE_DEPENDS
+    ${CMAKE_SOURCE_DIR}/runtime/include/*)
+  set(TRAX_CC_DEPENDS trax-cc trax_runtime trax_host ${stress_runtime_headers}
+    ${CMAKE_SOURCE_DIR}/samples/cornell/cornell.cpp)
+  set(stress_no_trax NO_TRAX)
+  if(TARGET TRaX AND TARGET trax-ld)
+    list(APPEND TRAX_CC_DEPENDS TRaX trax-ld)
+    set(stress_no_trax)
+  endif()
+  trax_add_executable(stress-cornell-nonfinite
+    SOURCES nonfinite/CornellNonFinite.cpp HOST ${stress_no_trax})
+  set(stress_sim_args)
+  if(NOT stress_no_trax AND TARGET trax-sim)
+    set(stress_sim_args
+      --program $<TARGET_PROPERTY:stress-cornell-nonfinite,TRAX_OUTPUT>
+      --sim $<TARGET_FILE:trax-sim>)
+  endif()
+  add_test(NAME stress-cornell-nonfinite
+    COMMAND Python3::Interpreter
+      ${CMAKE_CURRENT_SOURCE_DIR}/nonfinite/nonfinite_cornell.py
+      --host-program $<TARGET_PROPERTY:stress-cornell-nonfinite-host,TRAX_OUTPUT>
+      ${stress_sim_args}
+      --sample-dir ${CMAKE_SOURCE_DIR}/samples/cornell
+      --work-dir ${CMAKE_CURRENT_BINARY_DIR}/cornell-nonfinite-run)
+  set_tests_properties(stress-cornell-nonfinite PROPERTIES LABELS stress)
+endif()
