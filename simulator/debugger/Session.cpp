@@ -159,7 +159,6 @@ void Session::addBreakpoint(const std::string &location) {
   b.number = nextNumber_;
   std::string problem;
   if (location[0] == '*') {
-    Command tmp;
     uint32_t address = 0;
     try {
       MemorySpace space;
@@ -213,7 +212,7 @@ void Session::addBreakpoint(const std::string &location) {
   if (b.addresses.empty())
     throw CommandError("the debug information puts " + location + " outside .text");
   for (uint32_t a : b.addresses)
-    breakAt_[(a - program_.textBase) / 4] = 1;
+    breakWords_ += !breakAt_[(a - program_.textBase) / 4]++;
   ++nextNumber_;
   out_ << "Breakpoint " << b.number << " at " << hex8(b.addresses.front()) << ": " << b.where;
   if (b.addresses.size() > 1)
@@ -421,14 +420,13 @@ sim::StepResult Session::runHeld(sim::ThreadState &t, uint64_t budget,
     return std::any_of(breakpoints_.begin(), breakpoints_.end(),
                        [](const Breakpoint &b) { return b.watch; });
   };
-  for (uint64_t left = budget; left > 0; --left) {
+  // Only executed instructions use up the budget (a stop and prompt do not).
+  for (uint64_t left = budget; left > 0;) {
     if (quit_)
       return sim::StepResult::Next;
     if (mode_ == Mode::None || t.id != selected_) // resumed with nothing to stop for
-      return left == budget ? sim::runSlice(t, ctx, left, counts)
-                            : sim::runSlice(t, ctx, left, counts);
-    if (mode_ == Mode::Continue && !watching() && std::none_of(breakAt_.begin(), breakAt_.end(),
-                                                             [](uint8_t b) { return b; }))
+      return sim::runSlice(t, ctx, left, counts);
+    if (mode_ == Mode::Continue && !watching() && breakWords_ == 0)
       return sim::runSlice(t, ctx, left, counts);
     if (shouldStopBefore(t)) {
       mode_ = Mode::None;
@@ -440,6 +438,7 @@ sim::StepResult Session::runHeld(sim::ThreadState &t, uint64_t budget,
     const sim::DecodedInsn &d = ctx.code[t.pc];
     const uint32_t pc = program_.textBase + 4 * t.pc;
     ++counts[t.pc].count;
+    --left;
     sim::StepResult r = sim::step(t, ctx, false);
     if (r == sim::StepResult::Next) {
       if (isCall(d)) {
@@ -740,6 +739,7 @@ bool Session::execute(const std::string &line) {
     if (!c.hasNumber) {
       breakpoints_.clear();
       std::fill(breakAt_.begin(), breakAt_.end(), 0);
+      breakWords_ = 0;
       out_ << "Deleted all breakpoints and watchpoints.\n";
       return true;
     }
@@ -749,9 +749,10 @@ bool Session::execute(const std::string &line) {
       throw CommandError("no breakpoint number " + std::to_string(c.number));
     breakpoints_.erase(it);
     std::fill(breakAt_.begin(), breakAt_.end(), 0);
+    breakWords_ = 0;
     for (const Breakpoint &b : breakpoints_)
       for (uint32_t a : b.addresses)
-        breakAt_[(a - program_.textBase) / 4] = 1;
+        breakWords_ += !breakAt_[(a - program_.textBase) / 4]++;
     out_ << "Deleted " << c.number << ".\n";
     return true;
   }

@@ -107,7 +107,8 @@ private:
 
   std::vector<Breakpoint> breakpoints_;
   uint32_t nextNumber_ = 1;
-  std::vector<uint8_t> breakAt_; // per .text word: some breakpoint is there
+  std::vector<uint32_t> breakAt_; // per .text word: how many breakpoints are there
+  size_t breakWords_ = 0;        // words with a breakpoint
   std::unordered_map<uint32_t, unsigned> inlineDepthCache_;
   std::string listFile_;
   uint32_t listNext_ = 0;
