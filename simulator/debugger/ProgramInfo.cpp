@@ -397,13 +397,21 @@ std::vector<Frame> ProgramInfo::backtrace(const FrameRegisters &regs0, const Loc
 
 namespace {
 
+struct PlacePiece;
+
 // Where a value lives.
 struct Place {
   enum Kind { Register, Memory, Value, None, Pieces } kind = None;
   uint32_t where = 0; // register number, local address, or the value itself
   std::string why;    // None: "<optimized out>" or a reason
-  // Pieces: the value's bytes in order, each from its own place (DW_OP_piece).
-  std::vector<std::pair<Place, uint32_t>> pieces;
+  // Pieces: the value's bytes in order, each from its own place (DW_OP_piece). A vector may
+  // hold a type not yet complete; a std::pair<Place, ...> inside Place may not (clang).
+  std::vector<PlacePiece> pieces;
+};
+
+struct PlacePiece {
+  Place place;
+  uint32_t size = 0; // bytes
 };
 
 struct TypedPlace {
@@ -664,7 +672,7 @@ Place evaluateExpression(llvm::ArrayRef<uint8_t> expr, const llvm::DWARFUnit &un
     return true;
   };
   std::optional<uint32_t> inRegister;
-  std::vector<std::pair<Place, uint32_t>> pieces;
+  std::vector<PlacePiece> pieces;
   for (const auto &op : e) {
     if (op.isError()) {
       p.why = "<not available: malformed location>";
