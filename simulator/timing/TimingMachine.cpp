@@ -213,6 +213,26 @@ inline uint64_t nextFiled(const Tm &tm, uint64_t now) {
   return next;
 }
 
+// The timing model's tables that grow with the configuration, for the host-memory check
+// that runs before anything is allocated (docs/reliability.md "Resource limits").
+std::vector<sim::HostMemoryPart> timingTableParts(const sim::ChipConfig &chip,
+                                                  const TimingConfig &c) {
+  const uint64_t line = sizeof(CacheTags::Line);
+  const uint64_t threads = uint64_t(chip.tms) * chip.tps;
+  std::vector<sim::HostMemoryPart> parts;
+  if (c.l1.enabled)
+    parts.push_back({"L1 tags (--tms " + std::to_string(chip.tms) + " x " +
+                         std::to_string(c.l1.lines()) + " lines of the configuration's L1)",
+                     chip.tms * uint64_t(c.l1.lines()) * line});
+  if (c.l2.enabled)
+    parts.push_back({"L2 tags (--num-l2s " + std::to_string(chip.numL2s) + " x " +
+                         std::to_string(c.l2.lines()) + " lines of the configuration's L2)",
+                     chip.numL2s * uint64_t(c.l2.lines()) * line});
+  parts.push_back({"timing thread states (" + std::to_string(threads) + " threads)",
+                   threads * (sizeof(ThreadState) + sizeof(Tp) + sizeof(WaitFor) + 8)});
+  return parts;
+}
+
 } // namespace
 
 struct TimingMachine::Impl {
@@ -284,7 +304,7 @@ TimingMachine::Impl::Impl(const sim::Program &program,
                           const sim::ChipConfig &chip,
                           const TimingConfig &config, const MemoryImage &image)
     : program_(program), chip_(chip), config_(config),
-      functional_(program, chip, image) {
+      functional_(program, chip, image, timingTableParts(chip, config)) {
   config_.validate();
   ctx_ = functional_.context();
   const uint32_t n = functional_.numThreads();
