@@ -27,7 +27,10 @@ public:
     std::ifstream in(file, std::ios::binary);
     std::error_code error;
     auto size = fs::file_size(file, error);
-    if (fs::is_directory(file) || !in || error)
+    // The error_code forms: a name the file system rejects (too long) is an unreadable file,
+    // not a std::filesystem_error (the loaders throw SceneError only).
+    std::error_code kindError;
+    if (fs::is_directory(file, kindError) || !in || error)
       throw SceneError(file, 0, "cannot open file");
     text_.resize(size);
     if (!in.read(text_.data(), static_cast<std::streamsize>(size)))
@@ -207,7 +210,8 @@ MtlSummary validateMtl(const fs::path &file) {
         reader.fail("'" + str(key) + "' needs a file name");
       if (key == "map_Ka" || key == "map_Kd" || key == "map_Ks") {
         fs::path image = resolveRelative(file, t.back());
-        if (!fs::is_regular_file(image))
+        std::error_code error;
+        if (!fs::is_regular_file(image, error))
           reader.fail("texture file '" + image.string() + "' does not exist");
         summary.textureFiles.push_back(image);
       }
@@ -277,7 +281,8 @@ ObjText parseObj(const fs::path &file) {
         reader.fail("'mtllib' needs a file name");
       for (size_t i = 1; i < t.size(); ++i) {
         fs::path mtl = resolveRelative(file, t[i]);
-        if (!fs::is_regular_file(mtl))
+        std::error_code error;
+        if (!fs::is_regular_file(mtl, error))
           reader.fail("material file '" + mtl.string() + "' does not exist");
         MtlSummary mtlSummary = validateMtl(mtl);
         obj.mtlFiles.push_back(mtl);

@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 // Reads exactly `count` whitespace-separated finite numbers from `file`.
 std::vector<float> readNumbers(const fs::path &file, size_t count) {
   std::ifstream in(file);
-  if (fs::is_directory(file) || !in)
+  std::error_code error; // a name too long for the file system: cannot open, not an exception
+  if (fs::is_directory(file, error) || !in)
     throw SceneError(file, 0, "cannot open file");
   std::vector<float> numbers;
   int lineNumber = 0;
