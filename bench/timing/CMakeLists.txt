@@ -1,8 +1,8 @@
 # Cycle-level model speed benchmark (docs/timing.md "Speed"); run by hand:
 #   ninja bench-timing
-add_library(trax_raycast_program STATIC RayCastProgram.cpp)
-target_include_directories(trax_raycast_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(trax_raycast_program PUBLIC trax_sim)
+if(NOT TARGET trax_raycast_program)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/RayCastProgram.cmake)
+endif()
 add_executable(trax-bench-timing BenchTiming.cpp)
 target_link_libraries(trax-bench-timing PRIVATE trax_raycast_program trax_timing trax_scene)
 target_compile_definitions(trax-bench-timing PRIVATE TRAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

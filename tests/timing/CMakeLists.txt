@@ -1,3 +1,7 @@
+# The builder-made ray caster lives in bench/timing (built even when the benchmarks are not).
+if(NOT TARGET trax_raycast_program)
+  include(${CMAKE_SOURCE_DIR}/bench/timing/RayCastProgram.cmake)
+endif()
 add_executable(trax-timing-tests MicrobenchmarkTest.cpp DeterminismTest.cpp ConfigTest.cpp
   MemorySystemTest.cpp RayCastTest.cpp FaultTest.cpp PcProfileTest.cpp AreaEnergyTest.cpp)
 target_link_libraries(trax-timing-tests PRIVATE trax_timing trax_raycast_program trax_scene
