@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <stdexcept>
 #include <string>
 
 using namespace trax;
@@ -116,9 +117,24 @@ int runWorkload(const char *title, const sim::Program &program, uint32_t width,
   return status;
 }
 
-int main(int argc, char **argv) {
-  const uint32_t width = argc > 1 ? std::atoi(argv[1]) : 128;
-  const uint32_t height = argc > 2 ? std::atoi(argv[2]) : 128;
+namespace {
+constexpr const char *usage =
+    "usage: trax-bench-timing [width height [config|- [host-threads "
+    "[cornell|builder]]]]\n";
+
+// A positive decimal argument, or an error naming it.
+uint32_t positiveArgument(const char *text, const char *what) {
+  char *end = nullptr;
+  const unsigned long value = std::strtoul(text, &end, 10);
+  if (end == text || *end != '\0' || value == 0 || value > 1u << 16)
+    throw std::runtime_error(std::string(what) + " must be a number from 1 to " +
+                             "65536, got '" + text + "'");
+  return static_cast<uint32_t>(value);
+}
+
+int run(int argc, char **argv) {
+  const uint32_t width = argc > 1 ? positiveArgument(argv[1], "width") : 128;
+  const uint32_t height = argc > 2 ? positiveArgument(argv[2], "height") : 128;
   timing::TimingConfig config;
   if (argc > 3 && std::string(argv[3]) != "-") {
     config = timing::loadTimingConfigFile(argv[3]);
@@ -127,8 +143,10 @@ int main(int argc, char **argv) {
   }
   std::vector<unsigned> threadCounts{1, 2};
   if (argc > 4)
-    threadCounts = {static_cast<unsigned>(std::atoi(argv[4]))};
+    threadCounts = {positiveArgument(argv[4], "host-threads")};
   const std::string only = argc > 5 ? argv[5] : "";
+  if (!only.empty() && only != "cornell" && only != "builder")
+    throw std::runtime_error("unknown workload '" + only + "'");
   int status = 0;
 #ifdef TRAX_CORNELL_ELF
   if (only.empty() || only == "cornell")
@@ -148,4 +166,18 @@ int main(int argc, char **argv) {
         timing::bench::rayCastProgram().program("raycast"), width, height,
         config, threadCounts);
   return status;
+}
+} // namespace
+
+int main(int argc, char **argv) {
+  if (argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
+    std::fputs(usage, stdout);
+    return 0;
+  }
+  try {
+    return run(argc, argv);
+  } catch (const std::exception &error) {
+    std::fprintf(stderr, "trax-bench-timing: %s\n%s", error.what(), usage);
+    return 2;
+  }
 }
