@@ -127,8 +127,9 @@ uint32_t positiveArgument(const char *text, const char *what) {
   char *end = nullptr;
   const unsigned long value = std::strtoul(text, &end, 10);
   if (end == text || *end != '\0' || value == 0 || value > 1u << 16)
-    throw std::runtime_error(std::string(what) + " must be a number from 1 to " +
-                             "65536, got '" + text + "'");
+    throw std::runtime_error(std::string(what) +
+                             " must be a number from 1 to " + "65536, got '" +
+                             text + "'");
   return static_cast<uint32_t>(value);
 }
 
@@ -170,7 +171,8 @@ int run(int argc, char **argv) {
 } // namespace
 
 int main(int argc, char **argv) {
-  if (argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
+  if (argc > 1 &&
+      (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
     std::fputs(usage, stdout);
     return 0;
   }
