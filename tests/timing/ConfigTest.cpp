@@ -1,5 +1,8 @@
 // The configuration reader: simtrax's format, TRaX's extra keywords, and clear
 // errors.
+#include "TimingTestUtil.h"
+
+#include "trax/sim/DemoPrograms.h"
 #include "trax/timing/TimingConfig.h"
 #include "trax/timing/TimingStats.h"
 
@@ -116,45 +119,146 @@ TEST(TimingConfig, ErrorsNameFileLineAndProblem) {
               "DRAM row size must be a power of two");
 }
 
+TEST(TimingConfig, OddFilesGetLocatedErrors) {
+  // Missing values, extra values, bad numbers: the line and the problem.
+  expectError("# header\n\nFPADD\n", "bad.config:3: expected `UNIT latency");
+  expectError("FPADD 2 2 3311 0.719 9\n", "bad.config:1: expected `UNIT");
+  expectError("FPADD 2.5 2\n", "bad.config:1: `2.5` is not a non-negative");
+  expectError("FPADD -1 2\n", "bad.config:1: `-1` is not a non-negative");
+  expectError("FPADD 0x2 2\n", "bad.config:1: `0x2` is not a non-negative");
+  expectError("FPADD 99999999999999999999 2\n",
+              "bad.config:1: `99999999999999999999` is out of range");
+  expectError("FPADD 2 2 x\n",
+              "bad.config:1: `x` is not a non-negative number");
+  expectError("CLOCK nan\n",
+              "bad.config:1: `nan` is not a non-negative number");
+  expectError("CLOCK 1e400\n", "bad.config:1: `1e400` is not a non-negative");
+  expectError("MEMORY 0\n", "bad.config:1: `0` is out of range");
+  expectError("fpadd 2 2\n", "bad.config:1: unknown keyword `fpadd`");
+  expectError("L1 off 3\n", "bad.config:1: expected `L1 latency");
+  // Values each line's block cannot have are reported at that line too.
+  expectError("FPADD 2 2\nCLOCK 0\n",
+              "bad.config:2: CLOCK must be between 0.001 and 1000 GHz");
+  expectError("\nL2 3 100000 8 4\n",
+              "bad.config:2: L2 capacity 100000 words must be a power of two");
+  expectError("L1 1 4 4 4\n", "bad.config:1: L1 capacity 4 words");
+  expectError("DRAM 4 8 4096 13.75 13.75 13.75 0 60\n",
+              "bad.config:1: DRAM timings must be non-negative and the "
+              "bandwidth positive");
+  expectError("ICACHE 1 1 2 100\n", "bad.config:1: ICACHE capacity 100 words");
+  expectError("ICACHE 1024 1024 2\n", "bad.config:1: ICACHE needs");
+  // Two lines that disagree: reported at the later one.
+  expectError("L1 1 8192 4 4\n# c\nL2 3 131072 8 5\n",
+              "bad.config:3: L1 and L2 line sizes must match (2^4 and 2^5");
+  // Lines that would be read and then have no effect are errors, not silence.
+  expectError("GLOBAL 7\n", "bad.config:1: GLOBAL takes no latency");
+  expectError("LOCAL 3 5\n", "bad.config:1: expected `LOCAL latency`");
+  expectError("ATOMIC 2 7\n", "bad.config:1: expected `ATOMIC latency`");
+  // Both line sizes changed, one line at a time: valid once both are read.
+  TimingConfig c;
+  EXPECT_NO_THROW(
+      parseTimingConfig("L1 1 8192 4 5\nL2 3 131072 8 5\n", "ok.config", c));
+  EXPECT_EQ(c.l2.log2LineWords, 5u);
+}
+
+// Every parameter of the model, field by field.
+void expectSameModel(const TimingConfig &a, const TimingConfig &b) {
+  for (unsigned u = 0; u < NumUnits; ++u) {
+    const char *name = isa::unitName(static_cast<Unit>(u));
+    EXPECT_EQ(a.units[u].latency, b.units[u].latency) << name;
+    EXPECT_EQ(a.units[u].count, b.units[u].count) << name;
+    EXPECT_DOUBLE_EQ(a.units[u].areaUm2, b.units[u].areaUm2) << name;
+    EXPECT_DOUBLE_EQ(a.units[u].powerMw, b.units[u].powerMw) << name;
+  }
+  for (auto [x, y] : {std::pair{&a.l1, &b.l1}, std::pair{&a.l2, &b.l2}}) {
+    EXPECT_EQ(x->enabled, y->enabled);
+    EXPECT_EQ(x->latency, y->latency);
+    EXPECT_EQ(x->capacityWords, y->capacityWords);
+    EXPECT_EQ(x->banks, y->banks);
+    EXPECT_EQ(x->log2LineWords, y->log2LineWords);
+    EXPECT_DOUBLE_EQ(x->areaUm2, y->areaUm2);
+    EXPECT_DOUBLE_EQ(x->powerMw, y->powerMw);
+  }
+  EXPECT_EQ(a.dram.flat, b.dram.flat);
+  EXPECT_EQ(a.dram.flatLatency, b.dram.flatLatency);
+  EXPECT_EQ(a.dram.capacityWords, b.dram.capacityWords);
+  EXPECT_EQ(a.dram.channels, b.dram.channels);
+  EXPECT_EQ(a.dram.banksPerChannel, b.dram.banksPerChannel);
+  EXPECT_EQ(a.dram.rowBytes, b.dram.rowBytes);
+  EXPECT_DOUBLE_EQ(a.dram.tCasNs, b.dram.tCasNs);
+  EXPECT_DOUBLE_EQ(a.dram.tRcdNs, b.dram.tRcdNs);
+  EXPECT_DOUBLE_EQ(a.dram.tRpNs, b.dram.tRpNs);
+  EXPECT_DOUBLE_EQ(a.dram.channelGBps, b.dram.channelGBps);
+  EXPECT_DOUBLE_EQ(a.dram.controllerNs, b.dram.controllerNs);
+  EXPECT_DOUBLE_EQ(a.dram.energyNjPerAccess, b.dram.energyNjPerAccess);
+  EXPECT_EQ(a.icache.count, b.icache.count);
+  EXPECT_EQ(a.icache.banks, b.icache.banks);
+  EXPECT_EQ(a.icache.fetchesPerBank, b.icache.fetchesPerBank);
+  EXPECT_EQ(a.icache.capacityWords, b.icache.capacityWords);
+  EXPECT_EQ(a.icache.log2LineWords, b.icache.log2LineWords);
+  EXPECT_EQ(a.icache.missLatency, b.icache.missLatency);
+  EXPECT_EQ(a.atomicLatency, b.atomicLatency);
+  EXPECT_EQ(a.barrierLatency, b.barrierLatency);
+  EXPECT_DOUBLE_EQ(a.clockGHz, b.clockGHz);
+}
+
 TEST(TimingConfig, ShippedDefaultFileIsTheBuiltInDefault) {
   const TimingConfig file = loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) +
                                                  "/configs/default.config");
-  const TimingConfig builtIn;
-  for (unsigned u = 0; u < NumUnits; ++u) {
-    EXPECT_EQ(file.units[u].latency, builtIn.units[u].latency) << u;
-    EXPECT_EQ(file.units[u].count, builtIn.units[u].count) << u;
-    EXPECT_DOUBLE_EQ(file.units[u].areaUm2, builtIn.units[u].areaUm2) << u;
-    EXPECT_DOUBLE_EQ(file.units[u].powerMw, builtIn.units[u].powerMw) << u;
-  }
-  for (auto [a, b] :
-       {std::pair{&file.l1, &builtIn.l1}, std::pair{&file.l2, &builtIn.l2}}) {
-    EXPECT_EQ(a->latency, b->latency);
-    EXPECT_EQ(a->capacityWords, b->capacityWords);
-    EXPECT_EQ(a->banks, b->banks);
-    EXPECT_EQ(a->log2LineWords, b->log2LineWords);
-    EXPECT_DOUBLE_EQ(a->areaUm2, b->areaUm2);
-    EXPECT_DOUBLE_EQ(a->powerMw, b->powerMw);
-  }
-  EXPECT_DOUBLE_EQ(file.dram.energyNjPerAccess, builtIn.dram.energyNjPerAccess);
-  EXPECT_EQ(file.dram.flat, builtIn.dram.flat);
-  EXPECT_EQ(file.dram.flatLatency, builtIn.dram.flatLatency);
-  EXPECT_EQ(file.dram.channels, builtIn.dram.channels);
-  EXPECT_EQ(file.dram.banksPerChannel, builtIn.dram.banksPerChannel);
-  EXPECT_EQ(file.dram.rowBytes, builtIn.dram.rowBytes);
-  EXPECT_DOUBLE_EQ(file.dram.tCasNs, builtIn.dram.tCasNs);
-  EXPECT_DOUBLE_EQ(file.dram.channelGBps, builtIn.dram.channelGBps);
-  EXPECT_DOUBLE_EQ(file.dram.controllerNs, builtIn.dram.controllerNs);
-  EXPECT_EQ(file.icache.count, builtIn.icache.count);
-  EXPECT_EQ(file.icache.banks, builtIn.icache.banks);
-  EXPECT_EQ(file.icache.fetchesPerBank, builtIn.icache.fetchesPerBank);
-  EXPECT_EQ(file.atomicLatency, builtIn.atomicLatency);
-  EXPECT_EQ(file.barrierLatency, builtIn.barrierLatency);
-  EXPECT_DOUBLE_EQ(file.clockGHz, builtIn.clockGHz);
+  expectSameModel(file, TimingConfig{});
   EXPECT_NO_THROW(loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) +
                                        "/configs/course.config"));
   EXPECT_TRUE(loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) +
                                    "/configs/flat-memory.config")
                   .dram.flat);
+}
+
+TEST(TimingConfig, SimtraxFileAndOursGiveTheSameModel) {
+  // simtrax's default chip written as a simtrax user would (its layout: one
+  // unit per line, area and power columns on some, a STREAM line, comment
+  // blocks, DOS line ends, a decimal without a leading 0, no newline at the
+  // end) describes the same chip as configs/default.config in our format:
+  // every parameter is equal and a run gives the same cycles and statistics.
+  const std::string simtraxStyle =
+      "# simtrax-style configuration: unit latency count [area power]\r\n"
+      "#\r\n"
+      "FPADD 2 2 3311 0.719\r\n"
+      "FPMIN 1 1\r\n"
+      "FPCMP 1 1\r\n"
+      "INTADD 1 1\r\n"
+      "FPMUL 2 1 10327 3.15\r\n"
+      "INTMUL 1 1\r\n"
+      "FPINV 16 1\r\n"
+      "CONV 1 1 0 .001\r\n"
+      "BLT 1 1\r\n"
+      "BITWISE 1 1\r\n"
+      "DEBUG 1 100\r\n"
+      "\r\n"
+      "#   memories: latency capacity-words banks log2-line-words\r\n"
+      "L1 1 8192 4 4 1490540\r\n"
+      "MEMORY 100 536870912\r\n"
+      "STREAM 1 1024 0 0\r\n"
+      "L2 3 131072 8 4";
+  TimingConfig simtrax;
+  parseTimingConfig(simtraxStyle, "simtrax.config", simtrax);
+  const TimingConfig ours = loadTimingConfigFile(std::string(TRAX_SOURCE_DIR) +
+                                                 "/configs/default.config");
+  expectSameModel(simtrax, ours);
+  const sim::ProgramBuilder p = sim::mandelbrotProgram(8);
+  auto a = test::run(p, test::chip(2, 4), simtrax, 8, 8);
+  auto b = test::run(p, test::chip(2, 4), ours, 8, 8);
+  ASSERT_FALSE(a.result.fault);
+  ASSERT_FALSE(b.result.fault);
+  EXPECT_GT(a.stats().cycles, 0u);
+  nlohmann::json ja = timingStatsJson(a.stats(), simtrax),
+                 jb = timingStatsJson(b.stats(), ours);
+  ja.erase("host");
+  jb.erase("host");
+  EXPECT_EQ(ja, jb);
+  // A changed line changes the model (the comparison above can fail).
+  parseTimingConfig("FPMUL 3 1\n", "x", simtrax);
+  EXPECT_GT(test::run(p, test::chip(2, 4), simtrax, 8, 8).stats().cycles,
+            a.stats().cycles);
 }
 
 TEST(TimingConfig, AreaAndEnergyFromTheColumns) {
