@@ -27,6 +27,12 @@ if os.path.exists(os.path.join(config.trax_lib_dir, "libTRaX.so")):
         config.available_features.add("sanitizer")
     config.substitutions.append(("%llc", "%s -load=%s -mtriple=trax-unknown-elf"
                                  % (llc, os.path.join(config.trax_lib_dir, "libTRaX.so"))))
+    # llvm-mca has no -load: preloading the library registers the target (its static
+    # constructor), so llvm-mca reports the compiled scheduling model.
+    config.substitutions.append(("%mca", "env LD_PRELOAD='%s' ASAN_OPTIONS=detect_leaks=0 "
+                                 "llvm-mca -mtriple=trax-unknown-elf -mcpu=trax"
+                                 % " ".join(filter(None, [preload, os.path.join(
+                                     config.trax_lib_dir, "libTRaX.so")]))))
 for tool in ["trax-sim", "trax-cc", "trax-as", "trax-objdump", "trax-ld", "trax-llc"]:
     if os.path.exists(os.path.join(config.trax_tools_dir, tool)):
         config.available_features.add(tool)
