@@ -33,6 +33,9 @@ if os.path.exists(os.path.join(config.trax_lib_dir, "libTRaX.so")):
                                  "llvm-mca -mtriple=trax-unknown-elf -mcpu=trax"
                                  % " ".join(filter(None, [preload, os.path.join(
                                      config.trax_lib_dir, "libTRaX.so")]))))
+# The runtime bitcode trax-cc links (trax-llc compiles it for tests that link with trax-ld).
+if os.path.exists(os.path.join(config.trax_lib_dir, "trax", "libtrax_rt.bc")):
+    config.available_features.add("trax-runtime")
 for tool in ["trax-sim", "trax-cc", "trax-as", "trax-objdump", "trax-ld", "trax-llc"]:
     if os.path.exists(os.path.join(config.trax_tools_dir, tool)):
         config.available_features.add(tool)
