@@ -123,6 +123,15 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
        (unsigned long long)s.total.issued, ratio(s.total.issued, s.cycles),
        ratio(s.total.issued, double(s.cycles) * s.tms),
        100 * ratio(s.total.issued, threadCycles));
+  if (s.perTm.size() > 1) {
+    const auto [low, high] = std::minmax_element(
+        s.perTm.begin(), s.perTm.end(),
+        [](const TmStats &a, const TmStats &b) { return a.issued < b.issued; });
+    line("timing: IPC per TM from %.3f (TM %zu) to %.3f (TM %zu); every TM "
+         "in --stats\n",
+         ratio(low->issued, s.cycles), size_t(low - s.perTm.begin()),
+         ratio(high->issued, s.cycles), size_t(high - s.perTm.begin()));
+  }
   uint64_t dep = 0;
   for (uint64_t v : s.total.dependenceStalls)
     dep += v;
@@ -142,17 +151,33 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
        100 * ratio(s.total.bankConflictStalls, threadCycles),
        100 * ratio(s.total.syncStalls, threadCycles),
        100 * ratio(s.total.haltedCycles, threadCycles));
-  // The three producers that cost the most dependence stalls.
+  // Every producer that cost dependence stalls, the costliest first.
   std::vector<unsigned> ops(isa::NumOps);
   std::iota(ops.begin(), ops.end(), 0u);
   std::sort(ops.begin(), ops.end(), [&](unsigned a, unsigned b) {
     return s.total.dependenceStalls[a] > s.total.dependenceStalls[b];
   });
   out += "timing: dependence stalls by producer:";
-  for (unsigned k = 0; k < 3 && s.total.dependenceStalls[ops[k]]; ++k) {
+  for (unsigned k = 0; k < ops.size() && s.total.dependenceStalls[ops[k]];
+       ++k) {
     line(" %s %llu", isa::info(static_cast<isa::Op>(ops[k])).mnemonic,
          (unsigned long long)s.total.dependenceStalls[ops[k]]);
   }
+  out += "\ntiming: functional-unit stalls by unit:";
+  for (unsigned u = 0; u < NumUnits; ++u)
+    if (s.total.unitStalls[u])
+      line(" %s %llu", isa::unitName(static_cast<isa::Unit>(u)),
+           (unsigned long long)s.total.unitStalls[u]);
+  out += "\ntiming: instruction mix:";
+  std::sort(ops.begin(), ops.end(), [&](unsigned a, unsigned b) {
+    return s.total.byOp[a] != s.total.byOp[b]
+               ? s.total.byOp[a] > s.total.byOp[b]
+               : a < b;
+  });
+  for (unsigned k : ops)
+    if (s.total.byOp[k])
+      line(" %s %llu", isa::info(static_cast<isa::Op>(k)).mnemonic,
+           (unsigned long long)s.total.byOp[k]);
   out += "\ntiming: unit utilisation:";
   for (unsigned u = 0; u < NumUnits; ++u) {
     auto unitKind = static_cast<isa::Unit>(u);
@@ -203,8 +228,18 @@ std::string timingSummary(const TimingStats &s, const TimingConfig &config) {
        s.dramFlat ? "flat latency" : "channels/banks/rows",
        (unsigned long long)reads, (unsigned long long)writes,
        ratio(latency, reads), 100 * ratio(hits, rowAccesses));
-  line("timing: bandwidth: register<-L1 %.2f GB/s, L1<-L2 %.2f GB/s, L2<-DRAM "
-       "%.2f GB/s\n",
+  for (size_t k = 0; k < s.dram.size() && !s.dramFlat; ++k) {
+    const DramChannelStats &c = s.dram[k];
+    line("timing: DRAM channel %zu: %llu reads, %llu writes, row hits %llu, "
+         "closed %llu, conflicts %llu, average read latency %.1f cycles, bus "
+         "%.1f%% busy\n",
+         k, (unsigned long long)c.reads, (unsigned long long)c.writes,
+         (unsigned long long)c.rowHits, (unsigned long long)c.rowEmpty,
+         (unsigned long long)c.rowConflicts, ratio(c.readLatencySum, c.reads),
+         100 * ratio(c.busyCycles, s.cycles));
+  }
+  line("timing: bandwidth: register<-L1 %.3g GB/s, L1<-L2 %.3g GB/s, L2<-DRAM "
+       "%.3g GB/s\n",
        s.registerFromL1GBps(), s.l1FromL2GBps(), s.l2FromDramGBps());
   line("timing: atomics %llu (%llu cycles queued), barriers %llu\n",
        (unsigned long long)s.atomics, (unsigned long long)s.atomicQueueCycles,
@@ -245,7 +280,8 @@ nlohmann::json tmJson(const TmStats &t, const TimingStats &s,
   nlohmann::json j;
   j["issued"] = t.issued;
   j["ipc"] = ratio(t.issued, s.cycles);
-  j["issue_rate"] = ratio(t.issued, double(s.cycles) * s.tps);
+  // Issues over TP-cycles of the TMs counted in `t` (all of them for the chip).
+  j["issue_rate"] = ratio(t.issued, double(s.cycles) * s.tps * tmCount);
   nlohmann::json dep = nlohmann::json::object(), mix = nlohmann::json::object();
   for (unsigned k = 0; k < isa::NumOps; ++k) {
     const char *m = isa::info(static_cast<isa::Op>(k)).mnemonic;
@@ -295,6 +331,7 @@ nlohmann::json timingStatsJson(const TimingStats &s,
   j["tps"] = s.tps;
   j["instructions"] = s.total.issued;
   j["chip"] = tmJson(s.total, s, config, s.tms);
+  j["chip"]["ipc_per_tm"] = ratio(s.total.issued, double(s.cycles) * s.tms);
   nlohmann::json perTm = nlohmann::json::array();
   for (const TmStats &t : s.perTm)
     perTm.push_back(
