@@ -3,6 +3,7 @@
 #include <llvm/ADT/StringSwitch.h>
 #include <llvm/IR/Attributes.h>
 #include <llvm/IR/Function.h>
+#include <llvm/IR/InstrTypes.h>
 #include <llvm/IR/Metadata.h>
 #include <llvm/Support/ModRef.h>
 
@@ -32,7 +33,23 @@ std::optional<Effect> effectOf(llvm::StringRef name) {
       .Default(std::nullopt);
 }
 
+// Attributes a declaration in the source may carry (`__attribute__((const))` on
+// __trax_gincreset, say) that would let the optimiser merge, drop or move the
+// operation; clang copies them to the call sites too.
+constexpr llvm::Attribute::AttrKind declaredEffects[] = {
+    llvm::Attribute::Memory, llvm::Attribute::WillReturn,
+    llvm::Attribute::NoSync, llvm::Attribute::NoReturn,
+    llvm::Attribute::Speculatable};
+
 void annotateOperation(llvm::Function &f, Effect effect) {
+  // The effects are the operation's, whatever the declaration said.
+  for (llvm::Attribute::AttrKind kind : declaredEffects) {
+    f.removeFnAttr(kind);
+    for (llvm::User *user : f.users())
+      if (auto *call = llvm::dyn_cast<llvm::CallBase>(user))
+        if (call->getCalledOperand() == &f)
+          call->removeFnAttr(kind);
+  }
   f.addFnAttr(llvm::Attribute::NoUnwind);
   switch (effect) {
   case Effect::Pure:
