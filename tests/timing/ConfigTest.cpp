@@ -15,6 +15,21 @@ using isa::Unit;
 
 TEST(TimingConfig, DefaultsAreSimtraxs) {
   TimingConfig c;
+  // The list of simtrax's defaults: unit, latency, units per TM.
+  const std::pair<Unit, std::pair<uint32_t, uint32_t>> simtrax[] = {
+      {Unit::FPADD, {2, 2}},   {Unit::FPMIN, {1, 1}},  {Unit::FPCMP, {1, 1}},
+      {Unit::INTADD, {1, 1}},  {Unit::FPMUL, {2, 1}},  {Unit::INTMUL, {1, 1}},
+      {Unit::FPINV, {16, 1}},  {Unit::CONV, {1, 1}},   {Unit::BLT, {1, 1}},
+      {Unit::BITWISE, {1, 1}}, {Unit::DEBUG, {1, 100}}};
+  for (const auto &[unit, value] : simtrax) {
+    EXPECT_EQ(c.unit(unit).latency, value.first) << isa::unitName(unit);
+    EXPECT_EQ(c.unit(unit).count, value.second) << isa::unitName(unit);
+  }
+  EXPECT_EQ(c.dram.capacityWords, 536870912u);
+  EXPECT_TRUE(c.l1.enabled);
+  EXPECT_TRUE(c.l2.enabled);
+  EXPECT_FALSE(c.dram.flat);
+  EXPECT_EQ(c.icache.capacityWords, 0u); // never misses, as simtrax's
   EXPECT_EQ(c.unit(Unit::FPADD).latency, 2u);
   EXPECT_EQ(c.unit(Unit::FPADD).count, 2u);
   EXPECT_EQ(c.unit(Unit::FPMUL).latency, 2u);

@@ -41,6 +41,147 @@ TEST(Microbenchmark, DependentFaddChain) {
   EXPECT_EQ(slow.stats().total.dependenceStalls[FADD], 4 * (N - 1));
 }
 
+// One instruction of each functional unit, emitted as a dependent chain link
+// (reads and writes t0) or as an independent operation (writes r0, which
+// nothing waits for).
+struct UnitCase {
+  isa::Unit unit;
+  Op op;
+  bool oneSource; // rd, rs1 (frcp, fcvt) instead of rd, rs1, rs2
+  // simtrax's defaults (the issue's list): latency, units per TM.
+  uint32_t latency, count;
+};
+constexpr UnitCase UnitCases[] = {
+    {isa::Unit::INTADD, Op::ADD, false, 1, 1},
+    {isa::Unit::BITWISE, Op::XOR, false, 1, 1},
+    {isa::Unit::INTMUL, Op::MUL, false, 1, 1},
+    {isa::Unit::FPADD, Op::FADD, false, 2, 2},
+    {isa::Unit::FPMUL, Op::FMUL, false, 2, 1},
+    {isa::Unit::FPMIN, Op::FMIN, false, 1, 1},
+    {isa::Unit::FPCMP, Op::FEQ, false, 1, 1},
+    {isa::Unit::FPINV, Op::FRCP, true, 16, 1},
+    {isa::Unit::CONV, Op::FCVT_S_W, true, 1, 1},
+};
+void emitUnitOp(ProgramBuilder &p, const UnitCase &u, unsigned rd) {
+  if (u.oneSource)
+    p.r(u.op, rd, t(0));
+  else
+    p.r(u.op, rd, t(0), t(0));
+}
+
+TEST(Microbenchmark, EveryUnitsLatencyComesFromTheConfiguration) {
+  // N dependent operations of one unit, then halt: operation k issues in
+  // k x L (L the unit's latency), halt right after the last, in (N-1)L + 1:
+  // (N-1)L + 2 cycles, and L-1 cycles of dependence stalls before each but
+  // the first, charged to the unit's opcode. Checked with simtrax's default
+  // latency (no configuration line) and with 7 from a configuration line.
+  constexpr unsigned N = 6;
+  for (const UnitCase &u : UnitCases) {
+    const char *name = isa::unitName(u.unit);
+    ProgramBuilder p;
+    for (unsigned k = 0; k < N; ++k)
+      emitUnitOp(p, u, t(0));
+    p.halt();
+    for (uint32_t latency : {u.latency, 7u}) {
+      auto r = run(p, chip(),
+                   config(latency == u.latency ? ""
+                                               : std::string(name) + " " +
+                                                     std::to_string(latency)));
+      ASSERT_FALSE(r.result.fault) << name << ": " << r.result.fault->message;
+      EXPECT_EQ(r.stats().cycles, (N - 1) * latency + 2) << name << latency;
+      EXPECT_EQ(r.stats().total.dependenceStalls[static_cast<unsigned>(u.op)],
+                (N - 1) * (latency - 1))
+          << name << latency;
+      test::expectCyclesAccountedFor(r.stats());
+    }
+  }
+}
+
+TEST(Microbenchmark, BranchLatency) {
+  // N branches, each to the next instruction: after a branch the next
+  // instruction issues BLT cycles later; branches in 0, L, .., (N-1)L, halt
+  // in NL: NL + 1 cycles (N + 1 with simtrax's BLT 1).
+  constexpr unsigned N = 5;
+  ProgramBuilder p;
+  for (unsigned k = 0; k < N; ++k) {
+    auto next = p.newLabel();
+    p.branch(Op::BEQ, zero, zero, next);
+    p.bind(next);
+  }
+  p.halt();
+  auto r = run(p);
+  ASSERT_FALSE(r.result.fault) << r.result.fault->message;
+  EXPECT_EQ(r.stats().cycles, N + 1);
+  EXPECT_EQ(run(p, chip(), config("BLT 3")).stats().cycles, 3 * N + 1);
+}
+
+TEST(Microbenchmark, LocalStoreLatency) {
+  // A local word is made to hold its own address (addi in c0, sw in c1), then
+  // N loads lw t0, 0(t0) each wait for the last: in 2, 2 + L, ..,
+  // 2 + (N-1)L, halt next: (N-1)L + 4 cycles with LOCAL L.
+  constexpr unsigned N = 5;
+  ProgramBuilder q;
+  const uint32_t self = q.bss(4);
+  q.i(Op::ADDI, t(0), zero, static_cast<int32_t>(self)); // c0
+  q.store(Op::SW, t(0), t(0), 0); // c1: local word `self` = self
+  for (unsigned k = 0; k < N; ++k)
+    q.i(Op::LW, t(0), t(0), 0); // c2, c2 + L, ..
+  q.halt();
+  for (uint32_t latency : {1u, 4u}) { // the default, then LOCAL 4
+    auto r = run(q, chip(), config(latency == 1 ? "" : "LOCAL 4"));
+    ASSERT_FALSE(r.result.fault) << r.result.fault->message;
+    EXPECT_EQ(r.stats().cycles, (N - 1) * latency + 4) << latency;
+    EXPECT_EQ(r.reg(t(0)), self);
+    EXPECT_EQ(r.stats().total.dependenceStalls[static_cast<unsigned>(Op::LW)],
+              (N - 1) * (latency - 1));
+  }
+  // Each TP has its own local store: two TPs load every cycle with no
+  // contention (N loads in 2..N+1 on both), their halts share the one BLT:
+  // N + 4 cycles.
+  ProgramBuilder both;
+  const uint32_t w = both.bss(4);
+  both.i(Op::ADDI, t(0), zero, static_cast<int32_t>(w));
+  both.store(Op::SW, t(0), t(0), 0);
+  for (unsigned k = 0; k < N; ++k)
+    both.i(Op::LW, t(1), t(0), 0);
+  both.halt();
+  auto two = run(both, chip(1, 2), config("INTADD 1 2\nLOCAL 1"));
+  ASSERT_FALSE(two.result.fault) << two.result.fault->message;
+  EXPECT_EQ(two.stats().cycles, N + 4);
+}
+
+TEST(Microbenchmark, EveryUnitsCountPerTm) {
+  // Two TPs of one TM, each M independent operations of a unit then halt.
+  // One unit per TM: they alternate (rotating priority), TP1's last in 2M-1,
+  // its halt in 2M: 2M + 1 cycles. Two units: both issue every cycle, the
+  // halts share one BLT: M + 2. On two TMs (one TP each) the units are not
+  // shared: M + 1. Without a configuration line: simtrax's count.
+  constexpr unsigned M = 6;
+  for (const UnitCase &u : UnitCases) {
+    const std::string name = isa::unitName(u.unit);
+    ProgramBuilder p;
+    for (unsigned k = 0; k < M; ++k)
+      emitUnitOp(p, u, zero);
+    p.halt();
+    const std::string lat = " " + std::to_string(u.latency);
+    EXPECT_EQ(run(p, chip(1, 2)).stats().cycles,
+              u.count == 1 ? 2 * M + 1 : M + 2)
+        << name;
+    auto one = run(p, chip(1, 2), config(name + lat + " 1"));
+    ASSERT_FALSE(one.result.fault) << name;
+    EXPECT_EQ(one.stats().cycles, 2 * M + 1) << name;
+    EXPECT_EQ(one.stats().total.unitStalls[static_cast<unsigned>(u.unit)],
+              2 * M - 1)
+        << name;
+    EXPECT_EQ(run(p, chip(1, 2), config(name + lat + " 2")).stats().cycles,
+              M + 2)
+        << name;
+    EXPECT_EQ(run(p, chip(2, 1), config(name + lat + " 1")).stats().cycles,
+              M + 1)
+        << name;
+  }
+}
+
 TEST(Microbenchmark, IndependentOperationsContendForOneUnit) {
   // Two TPs, each M independent fmuls (to r0, so no register waits) then halt,
   // one FPMUL per TM. Rotating priority: TP0 wins the even cycles, TP1 the odd
@@ -106,6 +247,31 @@ TEST(Microbenchmark, InstructionFetchLimitsIssue) {
                 .stats()
                 .cycles,
             10u);
+}
+
+TEST(Microbenchmark, InstructionCacheCountAndBanks) {
+  // Two TPs, 9 nops and a halt each (enough INTADD and BLT units for both).
+  // One cache, one bank, one fetch per cycle: one issue per cycle for the TM
+  // (TP0 in even cycles, TP1 in odd ones): 20 cycles, 19 fetch stalls. Two
+  // caches (TP p uses cache p mod 2): 10 cycles. One cache of two banks (word
+  // k in bank k mod 2): in c0 both want word 0 (bank 0) and TP1 waits; from
+  // then on they are a word apart, in different banks: 11 cycles, 1 stall.
+  ProgramBuilder p;
+  for (unsigned k = 0; k < 9; ++k)
+    p.i(Op::ADDI, zero, zero, 0);
+  p.halt();
+  const std::string units = "INTADD 1 2\nBLT 1 2\n";
+  auto oneBank = run(p, chip(1, 2), config(units + "ICACHE 1 1 1"));
+  ASSERT_FALSE(oneBank.result.fault) << oneBank.result.fault->message;
+  EXPECT_EQ(oneBank.stats().cycles, 20u);
+  EXPECT_EQ(oneBank.stats().total.fetchStalls, 19u);
+  test::expectCyclesAccountedFor(oneBank.stats());
+  EXPECT_EQ(run(p, chip(1, 2), config(units + "ICACHE 2 1 1")).stats().cycles,
+            10u);
+  auto twoBanks = run(p, chip(1, 2), config(units + "ICACHE 1 2 1"));
+  EXPECT_EQ(twoBanks.stats().cycles, 11u);
+  EXPECT_EQ(twoBanks.stats().total.fetchStalls, 1u);
+  test::expectCyclesAccountedFor(twoBanks.stats());
 }
 
 TEST(Microbenchmark, InstructionCacheMisses) {
@@ -212,6 +378,79 @@ TEST(Microbenchmark, L1BankConflict) {
   auto apart = run(program(4), chip(1, 2), c);
   EXPECT_EQ(apart.stats().cycles, 108u);
   EXPECT_EQ(apart.stats().total.l1.bankConflicts, 0u);
+}
+
+TEST(Microbenchmark, L2BankConflict) {
+  // Two TMs of one TP load in c2 (after threadid and slli): L1 misses reach
+  // the shared L2 in 3. Lines 0 and 8 share L2 bank 0 of 8: TM0 is served in
+  // 3, TM1 in 4 (a conflict). Flat memory: the misses go on after the L2
+  // latency, data in 3 + 3 + 100 = 106 and 107; TM1's addi in 107, halt in
+  // 108: 109 cycles. Lines 0 and 1 (banks 0 and 1): both in 106, 108 cycles.
+  auto program = [](unsigned shift) {
+    ProgramBuilder p;
+    p.r(Op::THREADID, t(0), zero);    // c0
+    p.i(Op::SLLI, t(0), t(0), shift); // c1: word 128 * id or 16 * id
+    p.i(Op::LDG, t(1), t(0), 0);      // c2
+    p.i(Op::ADDI, t(2), t(1), 0);
+    p.halt();
+    return p;
+  };
+  const TimingConfig c = config("DRAM flat");
+  auto conflict = run(program(7), chip(2, 1), c);
+  ASSERT_FALSE(conflict.result.fault) << conflict.result.fault->message;
+  EXPECT_EQ(conflict.stats().cycles, 109u);
+  EXPECT_EQ(conflict.stats().l2[0].bankConflicts, 1u);
+  EXPECT_EQ(conflict.stats().total.l1.bankConflicts, 0u); // separate L1s
+  auto apart = run(program(4), chip(2, 1), c);
+  EXPECT_EQ(apart.stats().cycles, 108u);
+  EXPECT_EQ(apart.stats().l2[0].bankConflicts, 0u);
+  // With 16 L2 banks lines 0 and 8 no longer conflict; lines 0 and 4 do not
+  // with the default 8 banks, and do with 4.
+  EXPECT_EQ(run(program(7), chip(2, 1), config("DRAM flat\nL2 3 131072 16 4"))
+                .stats()
+                .cycles,
+            108u);
+  EXPECT_EQ(run(program(6), chip(2, 1), c).stats().cycles, 108u);
+  EXPECT_EQ(run(program(6), chip(2, 1), config("DRAM flat\nL2 3 131072 4 4"))
+                .stats()
+                .cycles,
+            109u);
+}
+
+TEST(Microbenchmark, L2PerGroupOfTms) {
+  // Four TMs of one TP load word 0 in c0: each L1 misses; in 1 the requests
+  // reach their L2 (TM m uses L2 m / ceil(TMs / L2s)). One L2: the first
+  // request misses, the other three wait for its line (hits under miss), one
+  // DRAM read. Two L2s (TMs 0-1, 2-3): one miss and one hit under miss each,
+  // two DRAM reads. Three L2s: still ceil(4/3) = 2 TMs per L2, the third
+  // unused. Flat memory: data in 1 + 3 + 100 = 104 for all; addi in 104, halt
+  // in 105: 106 cycles every time.
+  ProgramBuilder p;
+  p.i(Op::LDG, t(1), zero, 0);
+  p.i(Op::ADDI, t(2), t(1), 0);
+  p.halt();
+  const TimingConfig c = config("DRAM flat");
+  for (uint32_t l2s : {1u, 2u, 3u}) {
+    sim::ChipConfig ch = chip(4, 1);
+    ch.numL2s = l2s;
+    auto r = run(p, ch, c);
+    ASSERT_FALSE(r.result.fault) << r.result.fault->message;
+    const TimingStats &s = r.stats();
+    EXPECT_EQ(s.cycles, 106u) << l2s;
+    ASSERT_EQ(s.l2.size(), l2s);
+    const uint64_t perL2 = l2s == 1 ? 4 : 2;
+    for (uint32_t k = 0; k < l2s; ++k) {
+      const uint64_t want = k < 2 ? perL2 : 0;
+      EXPECT_EQ(s.l2[k].accesses, l2s == 1 ? 4u : want) << l2s << " " << k;
+      EXPECT_EQ(s.l2[k].misses, (l2s == 1 || k < 2) ? 1u : 0u) << l2s << k;
+      EXPECT_EQ(s.l2[k].hitUnderMiss, (l2s == 1 ? 4u : want) - s.l2[k].misses)
+          << l2s << k;
+    }
+    uint64_t reads = 0;
+    for (const DramChannelStats &d : s.dram)
+      reads += d.reads;
+    EXPECT_EQ(reads, l2s == 1 ? 1u : 2u);
+  }
 }
 
 TEST(Microbenchmark, AtomicIncContention) {
