@@ -1,22 +1,17 @@
 // The runtime's ray/sphere, ray/box, ray/triangle and ray-offset routines on
 // the host, against known answers and double-precision references.
 #include "trax/intersect.hpp"
+#include "RtTestSupport.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <random>
 
-using trax::Point;
-using trax::Ray;
-using trax::Vector;
-namespace rt = trax::rt;
+using namespace trax::test;
 
 namespace {
-
-constexpr float inf = std::numeric_limits<float>::infinity();
 
 Vector unit(float x, float y, float z) {
   double l = std::sqrt(double(x) * x + double(y) * y + double(z) * z);

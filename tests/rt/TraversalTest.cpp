@@ -1,57 +1,18 @@
 // BVH traversal (trax::rt::Bvh) over scenes loaded by the scene library into
 // simtrax's global-memory layout: closest hit and any hit equal brute force
 // over every triangle, on random rays.
+#include "RtTestSupport.h"
 #include "trax/intersect.hpp"
-#include "trax/scene/SceneMemory.h"
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <random>
 
-namespace trax::host {
-extern uint32_t *memory;
-extern uint32_t memoryWords;
-} // namespace trax::host
-
-using trax::Point;
-using trax::Ray;
-using trax::Vector;
-namespace rt = trax::rt;
+using namespace trax::test;
 
 namespace {
-
-constexpr float inf = std::numeric_limits<float>::infinity();
-
-// Builds the scene's global memory and points the header functions at it.
-class LoadedScene {
-public:
-  explicit LoadedScene(const std::filesystem::path &model) {
-    trax::scene::SceneOptions options;
-    options.model = model;
-    trax::scene::buildSceneMemory(options, image_);
-    trax::host::memory = image_.words().data();
-    trax::host::memoryWords = image_.size();
-  }
-  ~LoadedScene() {
-    trax::host::memory = nullptr;
-    trax::host::memoryWords = 0;
-  }
-  int root() const { return static_cast<int>(image_.slot(TRAX_START_SCENE)); }
-  int triangles() const {
-    return static_cast<int>(image_.slot(TRAX_START_TRIANGLES));
-  }
-  int triangleCount() const {
-    return static_cast<int>(image_.slot(TRAX_NUM_TRIANGLES));
-  }
-
-private:
-  trax::MemoryImage image_;
-};
 
 // Every triangle, in array order.
 rt::SceneHit bruteForce(const LoadedScene &scene, const Ray &ray, float tMin,
@@ -121,9 +82,7 @@ TEST(Traversal, CornellBoxEqualsBruteForce) {
 
 // A deeper tree: 3000 random small triangles in a cube.
 TEST(Traversal, RandomTriangleSoupEqualsBruteForce) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("trax-rt-test-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  ScratchDirectory dir("trax-rt-test");
   auto model = dir / "soup.obj";
   {
     std::ofstream obj(model);
@@ -139,13 +98,10 @@ TEST(Traversal, RandomTriangleSoupEqualsBruteForce) {
     for (int i = 0; i < count; ++i)
       obj << "f " << 3 * i + 1 << ' ' << 3 * i + 2 << ' ' << 3 * i + 3 << '\n';
   }
-  {
-    LoadedScene scene(model);
-    ASSERT_EQ(scene.triangleCount(), 3000);
-    checkAgainstBruteForce(scene, Point(-11, -11, -11), Point(11, 11, 11), 1500,
-                           2);
-  }
-  std::filesystem::remove_all(dir);
+  LoadedScene scene(model);
+  ASSERT_EQ(scene.triangleCount(), 3000);
+  checkAgainstBruteForce(scene, Point(-11, -11, -11), Point(11, 11, 11), 1500,
+                         2);
 }
 
 } // namespace

@@ -8,6 +8,7 @@
 // directions, a third of them grazing (cosine 1e-3 .. 0.05), and any hit is
 // counted. Robust: rt::Bvh and rt::offsetRayOrigin. Controls: textbook::Bvh
 // with the fixed-epsilon origin (p + 1e-4 n) and with t_min = 1e-4.
+#include "RtTestSupport.h"
 #include "StressScale.h"
 #include "StressScene.h"
 #include "trax/intersect.hpp"
@@ -17,18 +18,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <random>
 
-using trax::Point;
-using trax::Ray;
-using trax::Vector;
-namespace rt = trax::rt;
+using namespace trax::test;
 namespace stress = trax::stress;
 
 namespace {
-
-constexpr float inf = std::numeric_limits<float>::infinity();
 
 struct Acne {
   long shadowRays = 0, robust = 0, textbookOffset = 0, textbookTMin = 0;
@@ -37,15 +32,6 @@ struct Acne {
     textbookOffset += o.textbookOffset, textbookTMin += o.textbookTMin;
   }
 };
-
-Vector unitVector(std::mt19937 &rng) {
-  std::normal_distribution<float> g;
-  for (;;) {
-    Vector v(g(rng), g(rng), g(rng));
-    if (v.lengthSquared() > 1e-6f)
-      return v.normalized();
-  }
-}
 
 // A direction on n's side: uniform on the hemisphere, or grazing.
 Vector leaving(const Vector &n, bool grazing, std::mt19937 &rng) {
@@ -83,7 +69,7 @@ bool primaryHit(const Bvh &bvh, const Ray &ray, Point &p, Vector &n) {
 
 Acne shadowRays(const stress::Mesh &mesh, double scale, const Point &center,
                 int primaries, unsigned seed) {
-  stress::LoadedScene scene(mesh);
+  stress::MeshScene scene(mesh);
   rt::Bvh robust(scene.root());
   rt::textbook::Bvh textbook(scene.root());
   std::mt19937 rng(seed);

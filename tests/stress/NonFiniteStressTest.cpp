@@ -4,6 +4,7 @@
 // classes (+-0, denormals, +-inf, NaN, huge and tiny values) and degenerate
 // triangles (a repeated vertex, collinear vertices). The shading path with
 // such inputs is checked on the cornell sample itself (CornellNonFinite.cpp).
+#include "RtTestSupport.h"
 #include "StressScale.h"
 #include "trax/intersect.hpp"
 #include "trax/rt/textbook.hpp"
@@ -15,14 +16,10 @@
 #include <limits>
 #include <random>
 
-using trax::Point;
-using trax::Ray;
-using trax::Vector;
-namespace rt = trax::rt;
+using namespace trax::test;
 
 namespace {
 
-constexpr float inf = std::numeric_limits<float>::infinity();
 constexpr float nan = std::numeric_limits<float>::quiet_NaN();
 
 // A float from the IEEE edge classes, or an ordinary value.

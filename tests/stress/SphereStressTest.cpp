@@ -10,6 +10,7 @@
 // those, hit/miss must agree. For hits, t = b' -+ h (h = sqrt(r^2 - p^2), the
 // half chord) moves by p/h times the error in p, so t must be within
 // tBand = 16 ulp(max(D, r)) * (1 + p/h) of the exact t.
+#include "RtTestSupport.h"
 #include "StressScale.h"
 #include "trax/intersect.hpp"
 #include "trax/rt/textbook.hpp"
@@ -18,19 +19,14 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <map>
 #include <random>
 #include <vector>
 
-using trax::Point;
-using trax::Ray;
-using trax::Vector;
-namespace rt = trax::rt;
+using namespace trax::test;
 
 namespace {
 
-constexpr float inf = std::numeric_limits<float>::infinity();
 constexpr double bandUlps = 16;
 
 double ulpOf(double x) {
@@ -117,15 +113,6 @@ bool robust(const Ray &ray, const Point &c, float r, float tMin, float tMax,
 bool textbook(const Ray &ray, const Point &c, float r, float tMin, float tMax,
               float &t) {
   return rt::textbook::intersectSphere(ray, c, r, tMin, tMax, t);
-}
-
-Vector unitVector(std::mt19937 &rng) {
-  std::normal_distribution<float> g;
-  for (;;) {
-    Vector v(g(rng), g(rng), g(rng));
-    if (v.lengthSquared() > 1e-6f)
-      return v.normalized();
-  }
 }
 
 TEST(SphereStress, RadiiAndDistancesAgainstExact) {

@@ -1,27 +1,18 @@
 // Closed meshes with shared vertices (subdivided icosphere, tessellated cube),
 // written as OBJ and loaded by the scene library into simtrax's global-memory
-// layout with its BVH, as trax-sim would, so the stress tests run the
+// layout with its BVH (test::LoadedScene), so the stress tests run the
 // runtime's traversal (trax::rt::Bvh) on them.
 #pragma once
 
-#include "trax/scene/SceneMemory.h"
-#include "trax/slots.h"
-
-#include <unistd.h>
+#include "RtTestSupport.h"
 
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <string>
 #include <utility>
 #include <vector>
-
-namespace trax::host {
-extern uint32_t *memory;
-extern uint32_t memoryWords;
-} // namespace trax::host
 
 namespace trax::stress {
 
@@ -139,46 +130,27 @@ inline std::vector<std::array<float, 3>> floatVertices(const Mesh &m) {
   return out;
 }
 
-// Builds the mesh's global memory (BVH included) from an OBJ written with
-// exact float digits, and points the header functions at it.
-class LoadedScene {
+// The mesh's global memory (BVH included), loaded from an OBJ written with
+// exact float digits to a scratch file.
+class MeshScene : public test::LoadedScene {
 public:
-  explicit LoadedScene(const Mesh &mesh) {
-    auto dir = std::filesystem::temp_directory_path() /
-               ("trax-stress-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    auto model = dir / "mesh.obj";
-    {
-      std::FILE *obj = std::fopen(model.c_str(), "w");
-      for (const auto &v : floatVertices(mesh))
-        std::fprintf(obj, "v %.9g %.9g %.9g\n", v[0], v[1], v[2]);
-      for (const auto &f : mesh.faces)
-        std::fprintf(obj, "f %d %d %d\n", f[0] + 1, f[1] + 1, f[2] + 1);
-      std::fclose(obj);
-    }
-    trax::scene::SceneOptions options;
-    options.model = model;
-    trax::scene::buildSceneMemory(options, image_);
-    std::filesystem::remove_all(dir);
-    trax::host::memory = image_.words().data();
-    trax::host::memoryWords = image_.size();
-  }
-  LoadedScene(const LoadedScene &) = delete;
-  LoadedScene &operator=(const LoadedScene &) = delete;
-  ~LoadedScene() {
-    trax::host::memory = nullptr;
-    trax::host::memoryWords = 0;
-  }
-  int root() const { return static_cast<int>(image_.slot(TRAX_START_SCENE)); }
-  int triangles() const {
-    return static_cast<int>(image_.slot(TRAX_START_TRIANGLES));
-  }
-  int triangleCount() const {
-    return static_cast<int>(image_.slot(TRAX_NUM_TRIANGLES));
-  }
+  // The scratch directory, a temporary of the mem-initializer, lives until the
+  // scene is loaded.
+  explicit MeshScene(const Mesh &mesh)
+      : LoadedScene(writeObj(mesh, test::ScratchDirectory("trax-stress") /
+                                       "mesh.obj")) {}
 
 private:
-  trax::MemoryImage image_;
+  static std::filesystem::path writeObj(const Mesh &mesh,
+                                        const std::filesystem::path &model) {
+    std::FILE *obj = std::fopen(model.c_str(), "w");
+    for (const auto &v : floatVertices(mesh))
+      std::fprintf(obj, "v %.9g %.9g %.9g\n", v[0], v[1], v[2]);
+    for (const auto &f : mesh.faces)
+      std::fprintf(obj, "f %d %d %d\n", f[0] + 1, f[1] + 1, f[2] + 1);
+    std::fclose(obj);
+    return model;
+  }
 };
 
 } // namespace trax::stress

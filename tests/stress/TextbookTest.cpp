@@ -2,20 +2,15 @@
 // inputs, so that the failures the stress tests count are their numerics, not
 // a mistake in writing them down.
 #include "trax/rt/textbook.hpp"
+#include "RtTestSupport.h"
 #include "trax/intersect.hpp"
 
 #include <gtest/gtest.h>
 
-#include <limits>
-
-using trax::Point;
-using trax::Ray;
-using trax::Vector;
+using namespace trax::test;
 namespace textbook = trax::rt::textbook;
 
 namespace {
-
-constexpr float inf = std::numeric_limits<float>::infinity();
 
 TEST(Textbook, SphereKnownHitsAndMisses) {
   Ray ray{Point(0, 0, -5), Vector(0, 0, 1)};

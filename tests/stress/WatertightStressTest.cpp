@@ -5,6 +5,7 @@
 // around the origin must stop every such ray; a ray that finds no hit passed
 // through a crack. rt::Bvh (watertight triangles, enlarged slabs) must let none
 // through; textbook::Bvh (Moller-Trumbore, plain slabs) is the control.
+#include "RtTestSupport.h"
 #include "StressScale.h"
 #include "StressScene.h"
 #include "trax/intersect.hpp"
@@ -14,18 +15,12 @@
 
 #include <array>
 #include <cstdio>
-#include <limits>
 #include <random>
 
-using trax::Point;
-using trax::Ray;
-using trax::Vector;
-namespace rt = trax::rt;
+using namespace trax::test;
 namespace stress = trax::stress;
 
 namespace {
-
-constexpr float inf = std::numeric_limits<float>::infinity();
 
 struct Leaks {
   long rays = 0, robust = 0, textbook = 0;
@@ -38,7 +33,7 @@ struct Leaks {
 // through the axis-aligned cube's shared vertices).
 Leaks shoot(const stress::Mesh &mesh, const Point &center, float inradius,
             int rays, bool axisRays, unsigned seed) {
-  stress::LoadedScene scene(mesh);
+  stress::MeshScene scene(mesh);
   EXPECT_EQ(scene.triangleCount(), static_cast<int>(mesh.faces.size()));
   rt::Bvh robust(scene.root());
   rt::textbook::Bvh textbook(scene.root());
