@@ -8,6 +8,7 @@
 // (trax/rt/variant.hpp).
 #include "trax.hpp"
 #include "trax/intersect.hpp"
+#include "trax/rt/pixels.hpp"
 #include "trax/rt/variant.hpp"
 
 using trax::Color;
@@ -70,16 +71,12 @@ Color shade(const trax::rt::selected::Bvh &bvh, const Ray &ray) {
 
 void trax_main() {
   trax::Image image;
-  trax::Camera camera = trax::Camera::fromGlobalMemory(GetCamera());
+  trax::rt::PixelCamera camera(trax::Camera::fromGlobalMemory(GetCamera()));
   trax::rt::selected::Bvh bvh(GetBVH());
-  real invWidth = GetInvXRes(), invHeight = GetInvYRes();
-  for (int pixel = atomicinc(0); pixel < image.pixels(); pixel = atomicinc(0)) {
-    int x = pixel % image.width(), y = pixel / image.width();
-    Ray ray = camera.ray((static_cast<real>(x) + 0.5f) * invWidth,
-                         (static_cast<real>(y) + 0.5f) * invHeight);
-    Color c = shade(bvh, ray);
-    image.set(x, y,
+  trax::rt::forEachPixel(image, [&, camera](const trax::rt::Pixel &pixel) {
+    Color c = shade(bvh, camera.ray(pixel));
+    image.set(pixel.x, pixel.y,
               Color(trax::fmin(c.r, real(1)), trax::fmin(c.g, real(1)),
                     trax::fmin(c.b, real(1))));
-  }
+  });
 }

@@ -1,12 +1,15 @@
-// A colour gradient: red grows to the right, green to the top. Pixels are handed out with
-// atomicinc on global register 0, so every thread takes the next free pixel.
+// A colour gradient: red grows to the right, green to the top. Pixels are
+// handed out with atomicinc on global register 0 (trax::rt::forEachPixel), so
+// every thread takes the next free pixel.
 #include "trax.hpp"
+#include "trax/rt/pixels.hpp"
 
 void trax_main() {
   trax::Image image;
   float invWidth = GetInvXRes(), invHeight = GetInvYRes();
-  for (int pixel = atomicinc(0); pixel < image.pixels(); pixel = atomicinc(0)) {
-    int x = pixel % image.width(), y = pixel / image.width();
-    image.set(x, y, trax::Color((x + 0.5f) * invWidth, (y + 0.5f) * invHeight, 0.25f));
-  }
+  trax::rt::forEachPixel(image, [&](const trax::rt::Pixel &pixel) {
+    image.set(pixel.x, pixel.y,
+              trax::Color((pixel.x + 0.5f) * invWidth,
+                          (pixel.y + 0.5f) * invHeight, 0.25f));
+  });
 }

@@ -1,5 +1,7 @@
-// The Mandelbrot set: iterate z = z^2 + c per pixel and colour by the escape count.
+// The Mandelbrot set: iterate z = z^2 + c per pixel and colour by the escape
+// count.
 #include "trax.hpp"
+#include "trax/rt/pixels.hpp"
 
 namespace {
 
@@ -21,7 +23,8 @@ trax::Color palette(int n) {
   if (n == maxIterations)
     return trax::Color(0.0f, 0.0f, 0.0f);
   float t = static_cast<float>(n) / maxIterations;
-  return trax::Color(9.0f * (1 - t) * t * t * t, 15.0f * (1 - t) * (1 - t) * t * t,
+  return trax::Color(9.0f * (1 - t) * t * t * t,
+                     15.0f * (1 - t) * (1 - t) * t * t,
                      8.5f * (1 - t) * (1 - t) * (1 - t) * t);
 }
 
@@ -30,11 +33,10 @@ trax::Color palette(int n) {
 void trax_main() {
   trax::Image image;
   float invWidth = GetInvXRes(), invHeight = GetInvYRes();
-  for (int pixel = atomicinc(0); pixel < image.pixels(); pixel = atomicinc(0)) {
-    int x = pixel % image.width(), y = pixel / image.width();
+  trax::rt::forEachPixel(image, [&](const trax::rt::Pixel &pixel) {
     // The view: real part in [-2.2, 0.8], imaginary part in [-1.2, 1.2].
-    float cx = -2.2f + 3.0f * (x + 0.5f) * invWidth;
-    float cy = -1.2f + 2.4f * (y + 0.5f) * invHeight;
-    image.set(x, y, palette(escapeCount(cx, cy)));
-  }
+    float cx = -2.2f + 3.0f * (pixel.x + 0.5f) * invWidth;
+    float cy = -1.2f + 2.4f * (pixel.y + 0.5f) * invHeight;
+    image.set(pixel.x, pixel.y, palette(escapeCount(cx, cy)));
+  });
 }

@@ -17,6 +17,7 @@
 // (trax/rt/variant.hpp).
 #include "trax.hpp"
 #include "trax/intersect.hpp"
+#include "trax/rt/pixels.hpp"
 #include "trax/rt/variant.hpp"
 
 using trax::Color;
@@ -127,29 +128,25 @@ Color radiance(const trax::rt::selected::Bvh &bvh, const Ray &cameraRay,
 
 void trax_main() {
   trax::Image image;
-  trax::Camera camera = trax::Camera::fromGlobalMemory(GetCamera());
+  trax::rt::PixelCamera camera(trax::Camera::fromGlobalMemory(GetCamera()));
   trax::rt::selected::Bvh bvh(GetBVH());
   int samples = loadi(0, TRAX_NUM_SAMPLES), depth = loadi(0, TRAX_RAY_DEPTH);
   int materials = GetMaterials();
   int hammersley = loadi(0, TRAX_START_HAMMERSLEY);
   Point light(loadf(GetLight(), 0), loadf(GetLight(), 1), loadf(GetLight(), 2));
-  real invWidth = GetInvXRes(), invHeight = GetInvYRes();
   real invSamples = real(1) / static_cast<real>(samples);
-  for (int pixel = atomicinc(0); pixel < image.pixels(); pixel = atomicinc(0)) {
-    int x = pixel % image.width(), y = pixel / image.width();
+  trax::rt::forEachPixel(image, [&, camera](const trax::rt::Pixel &pixel) {
     Color sum;
-    PixelSampler sampler(pixel, hammersley);
+    PixelSampler sampler(pixel.index, hammersley);
     for (int s = 0; s < samples; ++s) {
-      float jx = sampler.get(s, 0), jy = sampler.get(s, 1);
-      Ray ray = camera.ray((static_cast<real>(x) + jx) * invWidth,
-                           (static_cast<real>(y) + jy) * invHeight);
+      Ray ray = camera.ray(pixel, sampler.get(s, 0), sampler.get(s, 1));
       sum += radiance(bvh, ray, depth, light, materials, sampler, s);
     }
     Color c = sum * invSamples;
     // Clamp, then gamma 2 for display.
-    image.set(x, y,
+    image.set(pixel.x, pixel.y,
               Color(trax::sqrt(trax::fmin(c.r, real(1))),
                     trax::sqrt(trax::fmin(c.g, real(1))),
                     trax::sqrt(trax::fmin(c.b, real(1)))));
-  }
+  });
 }

@@ -10,6 +10,7 @@
 // formulas (trax/rt/variant.hpp).
 #include "trax.hpp"
 #include "trax/intersect.hpp"
+#include "trax/rt/pixels.hpp"
 #include "trax/rt/variant.hpp"
 
 using trax::Color;
@@ -106,14 +107,10 @@ void trax_main() {
   trax::Image image;
   real aspect =
       static_cast<real>(image.width()) / static_cast<real>(image.height());
-  trax::Camera camera(Point(0, 2.6f, 5.2f), Point(0, 0, 0), Vector(0, 1, 0), 45,
-                      aspect);
+  trax::rt::PixelCamera camera(trax::Camera(
+      Point(0, 2.6f, 5.2f), Point(0, 0, 0), Vector(0, 1, 0), 45, aspect));
   Point light(-4, 7, 4);
-  real invWidth = GetInvXRes(), invHeight = GetInvYRes();
-  for (int pixel = atomicinc(0); pixel < image.pixels(); pixel = atomicinc(0)) {
-    int x = pixel % image.width(), y = pixel / image.width();
-    Ray ray = camera.ray((static_cast<real>(x) + 0.5f) * invWidth,
-                         (static_cast<real>(y) + 0.5f) * invHeight);
-    image.set(x, y, shade(ray, light));
-  }
+  trax::rt::forEachPixel(image, [&, camera](const trax::rt::Pixel &pixel) {
+    image.set(pixel.x, pixel.y, shade(camera.ray(pixel), light));
+  });
 }

@@ -6,6 +6,7 @@
 // -DTRAX_RT_VARIANT chooses (robust by default) and shadow rays leave from
 // origins -DTRAX_RT_OFFSET chooses (trax/rt/variant.hpp).
 #include "trax.hpp"
+#include "trax/rt/pixels.hpp"
 #include "trax/rt/variant.hpp"
 
 using trax::Color;
@@ -92,13 +93,9 @@ void trax_main() {
   Scene scene;
   real aspect =
       static_cast<real>(image.width()) / static_cast<real>(image.height());
-  trax::Camera camera(Point(0, 1.2f, 6), Point(0, -0.2f, 0), Vector(0, 1, 0),
-                      40, aspect);
-  real invWidth = GetInvXRes(), invHeight = GetInvYRes();
-  for (int pixel = atomicinc(0); pixel < image.pixels(); pixel = atomicinc(0)) {
-    int x = pixel % image.width(), y = pixel / image.width();
-    Ray ray = camera.ray((static_cast<real>(x) + 0.5f) * invWidth,
-                         (static_cast<real>(y) + 0.5f) * invHeight);
-    image.set(x, y, shade(scene, ray));
-  }
+  trax::rt::PixelCamera camera(trax::Camera(
+      Point(0, 1.2f, 6), Point(0, -0.2f, 0), Vector(0, 1, 0), 40, aspect));
+  trax::rt::forEachPixel(image, [&, camera](const trax::rt::Pixel &pixel) {
+    image.set(pixel.x, pixel.y, shade(scene, camera.ray(pixel)));
+  });
 }
