@@ -128,6 +128,12 @@ private:
                    Twine(Section->Alignment) + " is not a power of two");
         return false;
       }
+      if (Section->Alignment > MaxAlignment) {
+        Diag.error(where(I) + " (" + Section->Name + "): alignment " +
+                   Twine(Section->Alignment) + " is larger than " +
+                   Twine(MaxAlignment));
+        return false;
+      }
       Section->Size = Shdr.sh_size;
       Section->Kind = Kind;
       if (Shdr.sh_type != ELF::SHT_NOBITS) {

@@ -41,6 +41,11 @@ struct Relocation {
   int64_t Addend;
 };
 
+// The largest section or COMMON alignment accepted: the default local store's
+// size. A larger one cannot be honoured there, and padding the executable to it
+// would write gigabytes for a corrupt sh_addralign.
+constexpr uint32_t MaxAlignment = 65536;
+
 // Which output section an input section goes to.
 enum class OutputKind { Text, Rodata, Data, Bss, Slots, Debug, None };
 

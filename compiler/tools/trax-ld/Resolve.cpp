@@ -78,6 +78,11 @@ void Linker::addGlobal(ObjectFile &Obj, InputSymbol &Sym) {
                  "' has alignment " + Twine(Sym.Value) +
                  ", not a power of two");
       G.CommonAlignment = 1;
+    } else if (G.CommonAlignment > MaxAlignment) {
+      Diag.error(Obj.Name + ": common symbol '" + Sym.Name +
+                 "' has alignment " + Twine(Sym.Value) + ", larger than " +
+                 Twine(MaxAlignment));
+      G.CommonAlignment = 1;
     }
     return;
   }
