@@ -4,8 +4,8 @@ if(NOT TARGET trax_raycast_program)
 endif()
 add_executable(trax-timing-tests MicrobenchmarkTest.cpp DeterminismTest.cpp ConfigTest.cpp
   MemorySystemTest.cpp RayCastTest.cpp FaultTest.cpp PcProfileTest.cpp AreaEnergyTest.cpp
-  StatsJsonTest.cpp)
-target_link_libraries(trax-timing-tests PRIVATE trax_timing trax_raycast_program trax_scene
+  StatsJsonTest.cpp ProgressTest.cpp)
+target_link_libraries(trax-timing-tests PRIVATE trax_timing trax_timing_cli trax_raycast_program trax_scene
   GTest::gtest_main)
 target_compile_definitions(trax-timing-tests PRIVATE TRAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(trax-timing-tests DISCOVERY_TIMEOUT 60)
