@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace trax::timing {
 namespace {
 
@@ -37,6 +39,35 @@ TEST(TimingDeterminism, MandelbrotIdenticalForAnyHostThreadCount) {
     }
     EXPECT_EQ(j, *first) << "host threads " << hostThreads;
     EXPECT_EQ(image, firstImage);
+  }
+}
+
+TEST(TimingDeterminism, ProgramOutputIdenticalForAnyHostThreadCount) {
+  // Every thread prints its id three times, an frcp (16 cycles) apart, and
+  // threads of different TMs interleave: the printed text, in its order, is
+  // the same for 1, 2 and 3 host threads.
+  using isa::Op;
+  using namespace sim::reg;
+  sim::ProgramBuilder p;
+  p.r(Op::THREADID, t(0), zero);
+  p.i(Op::ADDI, t(1), zero, 3);
+  auto loop = p.newLabel();
+  p.bind(loop);
+  p.r(Op::PRINTI, zero, t(0));
+  p.r(Op::FRCP, t(2), t(2));
+  p.r(Op::FADD, t(3), t(2), t(2)); // waits for the frcp
+  p.i(Op::ADDI, t(1), t(1), -1);
+  p.branch(Op::BNE, t(1), zero, loop);
+  p.halt();
+  std::optional<std::string> first;
+  for (unsigned hostThreads : {1u, 2u, 3u}) {
+    auto r = test::run(p, test::chip(4, 4, hostThreads));
+    ASSERT_FALSE(r.result.fault) << r.result.fault->message;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 4 * 4 * 3);
+    if (!first)
+      first = r.output;
+    else
+      EXPECT_EQ(r.output, *first) << "host threads " << hostThreads;
   }
 }
 

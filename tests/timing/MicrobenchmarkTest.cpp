@@ -132,6 +132,8 @@ TEST(Microbenchmark, LocalStoreLatency) {
     ASSERT_FALSE(r.result.fault) << r.result.fault->message;
     EXPECT_EQ(r.stats().cycles, (N - 1) * latency + 4) << latency;
     EXPECT_EQ(r.reg(t(0)), self);
+    // The data caches see global loads only.
+    EXPECT_EQ(r.stats().total.l1.accesses + r.stats().total.l1.stores, 0u);
     EXPECT_EQ(r.stats().total.dependenceStalls[static_cast<unsigned>(Op::LW)],
               (N - 1) * (latency - 1));
   }

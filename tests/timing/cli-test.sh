@@ -84,6 +84,26 @@ PY
   fail=1
 fi
 
+# simtrax's options give the model of the equivalent configuration lines (configs/course.config).
+check "icache options" 0 "$sim" "$dir/m.elf" --timing --tms 2 --tps 4 --width 8 --height 8 \
+  --num-icaches 4 --num-icache-banks 16 --stats "$dir/i1.json" -q
+check "course configuration" 0 "$sim" "$dir/m.elf" --tms 2 --tps 4 --width 8 --height 8 \
+  --config-file "$(dirname "$0")/../../configs/course.config" --stats "$dir/i2.json" -q
+check "no L2" 0 "$sim" "$dir/m.elf" --timing --tms 2 --tps 4 --width 8 --height 8 --l2-off \
+  --stats "$dir/l2off.json" -q
+if ! python3 - "$dir/i1.json" "$dir/i2.json" "$dir/h1.json" "$dir/l2off.json" <<'PY'; then
+import json, sys
+a, b, default, nol2 = (json.load(open(f)) for f in sys.argv[1:5])
+for j in (a, b):
+    del j["host"], j["program"]
+assert a == b
+assert a["chip"]["stall_cycles"]["instruction_fetch"] < default["chip"]["stall_cycles"]["instruction_fetch"]
+assert nol2["l2"][0]["accesses"] == 0 and default["l2"][0]["accesses"] > 0
+PY
+  echo "FAIL: --num-icaches/--num-icache-banks differ from configs/course.config, or --l2-off"
+  fail=1
+fi
+
 check "functional run" 0 "$sim" "$dir/m.elf" --tms 2 --tps 4 --width 8 --height 8 -o "$dir/f.ppm"
 if ! cmp -s "$dir/t.ppm" "$dir/f.ppm"; then
   echo "FAIL: timing and functional images differ"
