@@ -230,6 +230,27 @@ TEST(Microbenchmark, ReciprocalLatency) {
   EXPECT_EQ(run(p, chip(), config("FPINV 8 1")).stats().cycles, 10u);
 }
 
+TEST(Microbenchmark, ScoreboardOrdersWritesOfOneRegister) {
+  // frcp t1 in c0 (result in 16); addi t1 reads nothing in flight but writes
+  // t1, which may not have two writes in flight: it waits until 16, the halt
+  // behind it (in order) issues in 17: 18 cycles, 15 stall cycles charged to
+  // frcp. Writing t2 instead: addi in 1, halt in 2, and the run lasts until
+  // the last halt (3 cycles; the frcp's result is never waited for).
+  for (bool sameRegister : {true, false}) {
+    ProgramBuilder p;
+    p.r(Op::FRCP, t(1), t(0));
+    p.i(Op::ADDI, sameRegister ? t(1) : t(2), zero, 1);
+    p.halt();
+    auto r = run(p);
+    ASSERT_FALSE(r.result.fault) << r.result.fault->message;
+    EXPECT_EQ(r.stats().cycles, sameRegister ? 18u : 3u);
+    EXPECT_EQ(r.stats().total.dependenceStalls[static_cast<unsigned>(Op::FRCP)],
+              sameRegister ? 15u : 0u);
+    if (sameRegister) // the later write wins
+      EXPECT_EQ(r.reg(t(1)), 1u);
+  }
+}
+
 TEST(Microbenchmark, InstructionFetchLimitsIssue) {
   // Four TPs of nops and one icache bank with 2 fetches per cycle: cycle c
   // issues TPs c%4 and c%4 + 1, so each TP issues 2 of every 4 cycles; 10
