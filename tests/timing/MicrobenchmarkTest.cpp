@@ -251,6 +251,21 @@ TEST(Microbenchmark, ScoreboardOrdersWritesOfOneRegister) {
   }
 }
 
+TEST(Microbenchmark, ClockReadsTheCycle) {
+  // clock in c0; frcp in 1 (16 cycles), a dependent fadd in 17, clock in 18.
+  ProgramBuilder p;
+  p.r(Op::CLOCK, t(0), zero);
+  p.r(Op::FRCP, t(1), t(1));
+  p.r(Op::FADD, t(2), t(1), t(1));
+  p.r(Op::CLOCK, t(3), zero);
+  p.halt();
+  auto r = run(p);
+  ASSERT_FALSE(r.result.fault) << r.result.fault->message;
+  EXPECT_EQ(r.reg(t(0)), 0u);
+  EXPECT_EQ(r.reg(t(3)), 18u);
+  EXPECT_EQ(r.stats().cycles, 20u);
+}
+
 TEST(Microbenchmark, InstructionFetchLimitsIssue) {
   // Four TPs of nops and one icache bank with 2 fetches per cycle: cycle c
   // issues TPs c%4 and c%4 + 1, so each TP issues 2 of every 4 cycles; 10
