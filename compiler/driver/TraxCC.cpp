@@ -15,6 +15,7 @@
 #include <llvm/Bitcode/BitcodeWriter.h>
 #include <llvm/IR/Verifier.h>
 #include <llvm/IRReader/IRReader.h>
+#include <llvm/Support/CrashRecoveryContext.h>
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/FileUtilities.h>
 #include <llvm/Support/InitLLVM.h>
@@ -24,6 +25,8 @@
 #include <llvm/Support/SourceMgr.h>
 #include <llvm/Support/raw_ostream.h>
 #include <llvm/Transforms/Utils/Cloning.h>
+
+#include <cstdlib>
 
 using namespace trax::driver;
 
@@ -147,7 +150,19 @@ public:
       } else if (isBitcodeFile(input) ||
                  llvm::sys::path::extension(input) == ".ll") {
         llvm::SMDiagnostic diagnostic;
-        module = llvm::parseIRFile(input, diagnostic, context_);
+        // LLVM's bitcode reader can crash on corrupt bitcode: recover, name
+        // the file and stop without touching the half-read module's state.
+        llvm::CrashRecoveryContext::Enable();
+        llvm::CrashRecoveryContext recovery;
+        if (!recovery.RunSafely([&] {
+              module = llvm::parseIRFile(input, diagnostic, context_);
+            })) {
+          llvm::errs() << "trax-cc: error: " << input
+                       << ": malformed bitcode (the LLVM bitcode reader "
+                          "crashed)\n";
+          std::_Exit(1);
+        }
+        llvm::CrashRecoveryContext::Disable();
         if (!module) {
           diagnostic.print("trax-cc", llvm::errs());
           status = 1;

@@ -23,6 +23,7 @@
 #include "llvm/MC/TargetRegistry.h"
 #include "llvm/Passes/PassBuilder.h"
 #include "llvm/Support/CommandLine.h"
+#include "llvm/Support/CrashRecoveryContext.h"
 #include "llvm/Support/FileSystem.h"
 #include "llvm/Support/InitLLVM.h"
 #include "llvm/Support/SourceMgr.h"
@@ -30,6 +31,7 @@
 #include "llvm/Support/WithColor.h"
 #include "llvm/Target/TargetMachine.h"
 #include "llvm/TargetParser/Triple.h"
+#include <cstdlib>
 #include <memory>
 #include <optional>
 
@@ -111,7 +113,19 @@ int main(int argc, char **argv) {
     return fail(toString(std::move(E)));
 
   SMDiagnostic Err;
-  std::unique_ptr<Module> M = parseIRFile(InputFilename, Err, Context);
+  std::unique_ptr<Module> M;
+  // LLVM's bitcode reader can crash on corrupt bitcode (llvm-dis-19 and llc-19
+  // do too): recover, name the file and stop without touching the half-read
+  // module's state.
+  CrashRecoveryContext::Enable();
+  CrashRecoveryContext Recovery;
+  if (!Recovery.RunSafely(
+          [&] { M = parseIRFile(InputFilename, Err, Context); })) {
+    fail(InputFilename +
+         ": malformed bitcode (the LLVM bitcode reader crashed)");
+    std::_Exit(1);
+  }
+  CrashRecoveryContext::Disable();
   if (!M) {
     Err.print("trax-llc", errs());
     return 1;
