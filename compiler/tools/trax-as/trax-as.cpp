@@ -6,6 +6,7 @@
 // status is then 1.
 #include <CLI/CLI.hpp>
 
+#include "../common/TargetFlags.h"
 #include "llvm/MC/MCAsmBackend.h"
 #include "llvm/MC/MCAsmInfo.h"
 #include "llvm/MC/MCCodeEmitter.h"
@@ -72,7 +73,9 @@ int main(int argc, char **argv) {
   try {
     App.parse(argc, argv);
   } catch (const CLI::ParseError &E) {
-    return App.exit(E);
+    if (E.get_exit_code() == 0) // --help
+      return App.exit(E);
+    return fail(std::string(E.what()) + " (see trax-as --help)");
   }
   if (ShowEncoding)
     FileType = "asm";
@@ -91,6 +94,9 @@ int main(int argc, char **argv) {
   const Target *TheTarget = TargetRegistry::lookupTarget(TripleName, Error);
   if (!TheTarget)
     return fail("the TRaX target is not available: " + Error);
+  if (auto Bad =
+          trax::tools::checkTargetFlags(*TheTarget, TripleName, "", Features))
+    return fail("--mattr: " + *Bad);
 
   auto BufferOrErr = MemoryBuffer::getFileOrSTDIN(Input, /*IsText=*/true);
   if (!BufferOrErr)

@@ -14,7 +14,8 @@ int main(int argc, char **argv) {
   LinkOptions Options;
   std::vector<std::string> Inputs;
   std::vector<std::string> LibraryPaths, Libraries;
-  App.add_option("inputs", Inputs, "object files and archives")->required();
+  // Checked after parsing: an unknown option is reported first.
+  App.add_option("inputs", Inputs, "object files and archives");
   App.add_option("-o,--output", Options.OutputPath, "output executable")
       ->capture_default_str();
   App.add_option("-e,--entry", Options.Entry, "entry symbol")
@@ -34,7 +35,14 @@ int main(int argc, char **argv) {
   try {
     App.parse(argc, argv);
   } catch (const CLI::ParseError &E) {
-    return App.exit(E);
+    if (E.get_exit_code() == 0) // --help
+      return App.exit(E);
+    llvm::errs() << "trax-ld: error: " << E.what() << " (see trax-ld --help)\n";
+    return 1;
+  }
+  if (Inputs.empty()) {
+    llvm::errs() << "trax-ld: error: no input files (see trax-ld --help)\n";
+    return 1;
   }
   if (Options.TextBase % 4) {
     llvm::errs() << "trax-ld: error: --text-base 0x"

@@ -9,13 +9,14 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "../common/TargetFlags.h"
 #include "llvm/Analysis/TargetLibraryInfo.h"
 #include "llvm/Bitcode/BitcodeWriter.h"
 #include "llvm/CodeGen/CommandFlags.h"
 #include "llvm/IR/DiagnosticInfo.h"
-#include "llvm/IR/LLVMRemarkStreamer.h"
 #include "llvm/IR/DiagnosticPrinter.h"
 #include "llvm/IR/LLVMContext.h"
+#include "llvm/IR/LLVMRemarkStreamer.h"
 #include "llvm/IR/LegacyPassManager.h"
 #include "llvm/IR/Module.h"
 #include "llvm/IR/Verifier.h"
@@ -149,6 +150,9 @@ int main(int argc, char **argv) {
   const Target *T = TargetRegistry::lookupTarget(TT.str(), Error);
   if (!T)
     return fail(Error);
+  if (auto Bad = trax::tools::checkTargetFlags(*T, TT.str(), codegen::getMCPU(),
+                                               codegen::getFeaturesStr()))
+    return fail(*Bad);
   TargetOptions Options = codegen::InitTargetOptionsFromCodeGenFlags(TT);
   // Comments on spills, reloads and loops in the assembly, as llc writes them.
   Options.MCOptions.AsmVerbose = true;

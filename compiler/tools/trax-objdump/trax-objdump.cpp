@@ -455,7 +455,8 @@ int main(int argc, char **argv) {
                     "prints this help message and exits"); // -h is the sections
   Options Opts;
   std::vector<std::string> Inputs;
-  App.add_option("inputs", Inputs, "objects and executables")->required();
+  // Checked after parsing: an unknown option is reported first.
+  App.add_option("inputs", Inputs, "objects and executables");
   App.add_flag("-d,--disassemble", Opts.Disassemble,
                "disassembles executable sections");
   App.add_flag("-h,--section-headers", Opts.Sections, "lists the sections");
@@ -469,7 +470,16 @@ int main(int argc, char **argv) {
   try {
     App.parse(argc, argv);
   } catch (const CLI::ParseError &E) {
-    return App.exit(E);
+    if (E.get_exit_code() == 0) // --help
+      return App.exit(E);
+    llvm::errs() << "trax-objdump: error: " << E.what()
+                 << " (see trax-objdump --help)\n";
+    return 1;
+  }
+  if (Inputs.empty()) {
+    llvm::errs()
+        << "trax-objdump: error: no input files (see trax-objdump --help)\n";
+    return 1;
   }
   if (!Opts.Disassemble && !Opts.Sections && !Opts.Relocations &&
       !Opts.Symbols && !Opts.Headers) {
