@@ -101,8 +101,7 @@ Acne shadowRays(const stress::Mesh &mesh, double scale, const Point &center,
   return acne;
 }
 
-// Every scale with every translation at most 1000 times the scale (beyond
-// that the float vertices are too coarse to describe the mesh).
+// Every scale with every translation the float vertices can describe.
 void scalesAndTranslations(const char *name, const stress::Mesh &unitMesh,
                            int primaries) {
   const double scales[] = {1e-3, 1e-2, 1e-1, 1, 1e1, 1e2, 1e3, 1e4, 1e5};
@@ -114,16 +113,12 @@ void scalesAndTranslations(const char *name, const stress::Mesh &unitMesh,
   unsigned seed = 1;
   for (double scale : scales)
     for (double translation : translations) {
-      if (translation > 1000 * scale)
+      if (!stress::describable(scale, translation))
         continue;
-      // Along a direction with no zero coordinate.
-      std::array<double, 3> offset = {0.6 * translation, -0.48 * translation,
-                                      0.64 * translation};
-      stress::Mesh mesh = stress::placed(unitMesh, scale, offset, true);
-      Acne a = shadowRays(
-          mesh, scale,
-          Point(float(offset[0]), float(offset[1]), float(offset[2])),
-          primaries, seed++);
+      auto placement =
+          stress::placedAlongDiagonal(unitMesh, scale, translation);
+      Acne a = shadowRays(placement.mesh, scale, placement.center, primaries,
+                          seed++);
       std::printf("%8.0e %8.0e | %6ld | %6ld %6ld %6ld\n", scale, translation,
                   a.shadowRays, a.robust, a.textbookOffset, a.textbookTMin);
       EXPECT_GT(a.shadowRays, primaries / 2);

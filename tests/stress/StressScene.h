@@ -122,6 +122,28 @@ inline Mesh placed(Mesh m, double scale, std::array<double, 3> offset,
   return m;
 }
 
+// A unit mesh as the scale sweeps place it: scaled, rotated, and moved
+// `translation` along (0.6, -0.48, 0.64), a unit direction with no zero
+// coordinate; `center` is where the origin went, in float.
+struct Placement {
+  Mesh mesh;
+  Point center;
+};
+
+inline Placement placedAlongDiagonal(const Mesh &unitMesh, double scale,
+                                     double translation) {
+  std::array<double, 3> offset = {0.6 * translation, -0.48 * translation,
+                                  0.64 * translation};
+  return {placed(unitMesh, scale, offset, true),
+          Point(float(offset[0]), float(offset[1]), float(offset[2]))};
+}
+
+// Beyond a translation of 1000 times the scale the float vertices are too
+// coarse to describe the mesh.
+inline bool describable(double scale, double translation) {
+  return translation <= 1000 * scale;
+}
+
 // The mesh's vertices rounded to float, as the scene holds them.
 inline std::vector<std::array<float, 3>> floatVertices(const Mesh &m) {
   std::vector<std::array<float, 3>> out;

@@ -13,7 +13,6 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <random>
 
@@ -118,14 +117,12 @@ TEST(WatertightStress, IcosphereAtEveryScale) {
   unsigned seed = 100;
   for (double scale : {1e-3, 1e-1, 1e1, 1e3, 1e5})
     for (double translation : {0.0, 1e1, 1e3, 1e5}) {
-      if (translation > 1000 * scale)
+      if (!stress::describable(scale, translation))
         continue;
-      std::array<double, 3> offset = {0.6 * translation, -0.48 * translation,
-                                      0.64 * translation};
-      auto mesh = stress::placed(stress::icosphere(4), scale, offset, true);
-      Leaks l = shoot(
-          mesh, Point(float(offset[0]), float(offset[1]), float(offset[2])),
-          float(0.99 * scale), stress::scaled(25000), false, seed++);
+      auto placement =
+          stress::placedAlongDiagonal(stress::icosphere(4), scale, translation);
+      Leaks l = shoot(placement.mesh, placement.center, float(0.99 * scale),
+                      stress::scaled(25000), false, seed++);
       std::printf("%8.0e %8.0e | %6ld | %6ld %6ld\n", scale, translation,
                   l.rays, l.robust, l.textbook);
       EXPECT_EQ(l.robust, 0)
