@@ -123,6 +123,9 @@ struct Tm {
   std::array<uint64_t, NumUnits>
       unitWaiters{};                  // TPs (below 64) waiting for each unit
   std::vector<uint64_t> fetchWaiters; // and for each fetch slot
+  // With the wheel: every TP waiting for a unit or a fetch slot. They are
+  // candidates in every cycle without being filed again each cycle.
+  uint64_t waitingAll = 0;
   // With at most 64 TPs, a timing wheel indexes `wake`: slot[c & 63] holds the
   // TPs waking in cycle c for c in [base, base + 64), `occupied` its non-empty
   // slots, `far` the TPs waking later (farMin the earliest of them). TPs being
@@ -679,12 +682,10 @@ inline Filled TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
   WaitFor &w = tm.waiting[p];
   if ((w.kind == WaitFor::Unit && tm.unitUsed[w.unit] >= unitCount_[w.unit]) ||
       (w.kind == WaitFor::Fetch && tm.fetchUsed[w.fetch] >= fetchesPerBank_)) {
-    tm.wake[p] = now + 1;
-    fileWake(tm, p);
+    tm.wake[p] = now + 1; // with the wheel it stays in waitingAll instead
     return {};
   }
   const Filled filled = attempt<Profiled>(tm, p, now);
-  fileWake(tm, p);
   const Tp &tp = tm.tps[p];
   const uint64_t bit = p < 64 ? 1ull << p : 0;
   if (w.kind == WaitFor::Unit)
@@ -701,8 +702,11 @@ inline Filled TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
       tm.unitWaiters[w.unit] |= bit;
     else
       tm.fetchWaiters[w.fetch] |= bit;
+    tm.waitingAll |= bit; // (the wheel only) a candidate in every cycle
   } else {
     w.kind = WaitFor::None;
+    tm.waitingAll &= ~bit;
+    fileWake(tm, p);
   }
   return filled;
 }
@@ -725,10 +729,11 @@ template <bool Profiled> void TimingMachine::Impl::runTm(Tm &tm) {
       // the cycle at once (they stay awake for the next one): a unit-bound TM
       // costs per issue, not per waiting TP.
       advanceWheel(tm, now);
-      const uint64_t awake = tm.slot[now & 63];
+      // The TPs filed for this cycle and those waiting for a unit or a fetch
+      // slot (never filed: they are candidates in every cycle).
+      const uint64_t awake = tm.slot[now & 63] | tm.waitingAll;
       tm.slot[now & 63] = 0;
       tm.occupied &= ~(1ull << (now & 63));
-      uint64_t skipped = 0;
       uint64_t pending[2] = {awake & (~0ull << first),
                              awake & ((1ull << first) - 1)};
       for (unsigned half = 0; half < 2; ++half) {
@@ -742,20 +747,11 @@ template <bool Profiled> void TimingMachine::Impl::runTm(Tm &tm) {
             drop |= tm.unitWaiters[filled.unit];
           if (filled.fetch != NoFetchSlot)
             drop |= tm.fetchWaiters[filled.fetch];
-          if (drop) {
-            skipped |= (pending[0] | pending[1]) & drop;
-            pending[0] &= ~drop;
-            pending[1] &= ~drop;
-          }
+          pending[0] &= ~drop; // they stay waiting, for the next cycle
+          pending[1] &= ~drop;
         }
       }
-      if (skipped) { // they try again next cycle
-        for (uint64_t b = skipped; b; b &= b - 1)
-          tm.wake[__builtin_ctzll(b)] = now + 1;
-        tm.slot[(now + 1) & 63] |= skipped;
-        tm.occupied |= 1ull << ((now + 1) & 63);
-      }
-      next = nextFiled(tm, now);
+      next = tm.waitingAll ? now + 1 : nextFiled(tm, now);
     } else {
       uint32_t p = first;
       for (uint32_t k = 0; k < n; ++k, p = p + 1 == n ? 0 : p + 1) {
