@@ -1,7 +1,11 @@
 //===-- TRaXCallingConv.td - TRaX calling convention -------*- tablegen -*-===//
 //
-// docs/isa.md "Software names (calling convention)": eight argument registers a0..a7
-// for any mix of i32/f32/pointers, then 4-byte stack slots; a0/a1 return values.
+// docs/isa.md "Software names (calling convention)": i32 and pointer arguments in
+// a0..a7, f32 arguments in their own eight registers fa0..fa7 (r12..r19), each class
+// counting its own registers as in RISC-V's ilp32f; then 4-byte stack slots. Results:
+// i32 in a0/a1, f32 in fa0/fa1. One register file holds both, but separate argument
+// registers let an int result and a float argument (or the reverse) each stay where
+// they arrive instead of being copied out of each other's way.
 //
 //===----------------------------------------------------------------------===//
 
@@ -11,7 +15,8 @@
 def CC_TRaX : CallingConv<[
   CCIfType<[i1, i8, i16], CCPromoteToType<i32>>,
   CCIfType<[i32], CCIfSplit<CCCustom<"CC_TRaX_Split64">>>,
-  CCIfType<[i32, f32], CCAssignToReg<[R4, R5, R6, R7, R8, R9, R10, R11]>>,
+  CCIfType<[i32], CCAssignToReg<[R4, R5, R6, R7, R8, R9, R10, R11]>>,
+  CCIfType<[f32], CCAssignToReg<[R12, R13, R14, R15, R16, R17, R18, R19]>>,
   CCIfType<[i32], CCIfSplit<CCAssignToStack<4, 8>>>,
   CCIfType<[i32, f32], CCAssignToStack<4, 4>>
 ]>;
@@ -26,7 +31,8 @@ def CC_TRaX_VarArg : CallingConv<[
 
 def RetCC_TRaX : CallingConv<[
   CCIfType<[i1, i8, i16], CCPromoteToType<i32>>,
-  CCIfType<[i32, f32], CCAssignToReg<[R4, R5]>>
+  CCIfType<[i32], CCAssignToReg<[R4, R5]>>,
+  CCIfType<[f32], CCAssignToReg<[R12, R13]>>
 ]>;
 
 // ra is saved like a callee-saved register: the prologue spills it only when the
