@@ -350,6 +350,15 @@ bool readInputFile(const std::string &Path, InputGroup &Group,
            Ok;
       continue;
     }
+    // LLVM's reader takes the member's size from its header: a member cut off
+    // by the end of the file would be read past the buffer.
+    if (DataOrErr->end() > Bytes.end()) {
+      Diag.error(Path + "(" + *NameOrErr + "): member of " +
+                 Twine(DataOrErr->size()) + " bytes goes past the end of the " +
+                 "archive (truncated)");
+      Ok = false;
+      continue;
+    }
     auto Obj = std::make_unique<ObjectFile>();
     Obj->Name = (Path + "(" + *NameOrErr + ")").str();
     Obj->Bytes = *DataOrErr;
