@@ -4,6 +4,9 @@
 #include "MCTargetDesc/TRaXBaseInfo.h"
 #include "TRaX.h"
 #include "TRaXSubtarget.h"
+#include "llvm/ADT/STLExtras.h"
+#include "llvm/ADT/SmallPtrSet.h"
+#include "llvm/ADT/SmallVector.h"
 #include "llvm/CodeGen/MachineFrameInfo.h"
 #include "llvm/CodeGen/MachineInstrBuilder.h"
 #include "llvm/CodeGen/MachineMemOperand.h"
@@ -82,6 +85,72 @@ Register TRaXInstrInfo::isStoreToStackSlot(const MachineInstr &MI,
     return MI.getOperand(0).getReg();
   }
   return Register();
+}
+
+// A copy of zero, directly or through copies of virtual registers (a PHI's constant
+// operand is a copy of a copy of r0).
+static bool isCopyOfZero(const MachineInstr &MI) {
+  const MachineRegisterInfo &MRI = MI.getMF()->getRegInfo();
+  const MachineInstr *Def = &MI;
+  for (unsigned Depth = 0; Def && Def->isCopy() && Depth < 4; ++Depth) {
+    Register Src = Def->getOperand(1).getReg();
+    if (Src == TRaX::R0)
+      return true;
+    if (!Src.isVirtual())
+      return false;
+    Def = MRI.getUniqueVRegDef(Src);
+  }
+  return false;
+}
+
+// Whether block B is in a cycle: control can come back to it.
+static bool inCycle(const MachineBasicBlock *B) {
+  SmallPtrSet<const MachineBasicBlock *, 32> Seen;
+  SmallVector<const MachineBasicBlock *, 32> Work(B->succ_begin(), B->succ_end());
+  while (!Work.empty()) {
+    const MachineBasicBlock *X = Work.pop_back_val();
+    if (X == B)
+      return true;
+    if (Seen.insert(X).second)
+      append_range(Work, X->successors());
+  }
+  return false;
+}
+
+bool TRaXInstrInfo::shouldSink(const MachineInstr &MI) const {
+  // MachineSink splits a critical edge to sink a copy of zero feeding a PHI from this
+  // block: a new block, so a jump or a duplicated return, two instructions to save one.
+  // Outside loops (where each block runs at most once per call, so at most one
+  // instruction is saved at run time) that pays only when several edges bring zero
+  // into the same PHI (their blocks are identical and tail merging folds them into
+  // one); otherwise the zero stays where it is.
+  if (!isCopyOfZero(MI) || !MI.getOperand(0).getReg().isVirtual())
+    return true;
+  const MachineRegisterInfo &MRI = MI.getMF()->getRegInfo();
+  Register Dst = MI.getOperand(0).getReg();
+  if (!MRI.hasOneNonDBGUse(Dst))
+    return true;
+  const MachineInstr &Use = *MRI.use_nodbg_operands(Dst).begin()->getParent();
+  if (!Use.isPHI())
+    return true;
+  // Only the split edge is at stake when the copy already sits in the predecessor the
+  // PHI names; from farther up, sinking shortens its live range for free.
+  unsigned OpNo = MRI.use_nodbg_operands(Dst).begin()->getOperandNo();
+  if (Use.getOperand(OpNo + 1).getMBB() != MI.getParent())
+    return true;
+  // In a loop the split block runs only when its edge is taken, the copy every
+  // iteration: MachineSink's edge-probability rule decides there.
+  if (inCycle(MI.getParent()))
+    return true;
+  unsigned Zeros = 0;
+  for (unsigned I = 1, E = Use.getNumOperands(); I < E; I += 2) {
+    const MachineOperand &In = Use.getOperand(I);
+    if (!In.isReg() || !In.getReg().isVirtual())
+      continue;
+    const MachineInstr *Def = MRI.getUniqueVRegDef(In.getReg());
+    Zeros += Def && isCopyOfZero(*Def);
+  }
+  return Zeros > 1;
 }
 
 bool TRaXInstrInfo::isAsCheapAsAMove(const MachineInstr &MI) const {

@@ -38,6 +38,7 @@ public:
   Register isStoreToStackSlot(const MachineInstr &MI,
                               int &FrameIndex) const override;
   bool isAsCheapAsAMove(const MachineInstr &MI) const override;
+  bool shouldSink(const MachineInstr &MI) const override;
 
   // Branches: Cond is {branch opcode, rs1, rs2}.
   bool analyzeBranch(MachineBasicBlock &MBB, MachineBasicBlock *&TBB,

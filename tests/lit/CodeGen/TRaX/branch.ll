@@ -96,7 +96,7 @@ define void @fbranch(float %a, float %b) {
 ; CHECK-LABEL: fbranch:
 ; CHECK-NEXT: # %bb.0:
 ; CHECK-NEXT: addi sp, sp, -16
-; CHECK-NEXT: flt t0, a0, a1
+; CHECK-NEXT: flt t0, t0, t1
 ; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: beq t0, zero, .LBB4_2
 ; CHECK-NEXT: # %bb.1: # %t
@@ -152,10 +152,10 @@ define i32 @select_i32(i32 %a, i32 %b, i32 %x, i32 %y) {
 define float @select_f32(float %a, float %b) {
 ; CHECK-LABEL: select_f32:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: flt t0, a0, a1
-; CHECK-NEXT: bne t0, zero, .LBB7_2
+; CHECK-NEXT: flt t2, t0, t1
+; CHECK-NEXT: bne t2, zero, .LBB7_2
 ; CHECK-NEXT: # %bb.1:
-; CHECK-NEXT: addi a0, a1, 0
+; CHECK-NEXT: addi t0, t1, 0
 ; CHECK-NEXT: .LBB7_2:
 ; CHECK-NEXT: jalr zero, ra, 0
   %c = fcmp olt float %a, %b
@@ -221,10 +221,10 @@ d: ret i32 0
 define float @select_uge(float %a, float %b) {
 ; CHECK-LABEL: select_uge:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: flt t0, a0, zero
-; CHECK-NEXT: beq t0, zero, .LBB10_2
+; CHECK-NEXT: flt t2, t0, zero
+; CHECK-NEXT: beq t2, zero, .LBB10_2
 ; CHECK-NEXT: # %bb.1:
-; CHECK-NEXT: addi a0, a1, 0
+; CHECK-NEXT: addi t0, t1, 0
 ; CHECK-NEXT: .LBB10_2:
 ; CHECK-NEXT: jalr zero, ra, 0
   %c = fcmp uge float %a, 0.0

@@ -19,7 +19,7 @@ define i32 @leaf(i32 %a) {
 define float @return_f32(float %a, float %b) {
 ; CHECK-LABEL: return_f32:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: addi a0, a1, 0
+; CHECK-NEXT: addi t0, t1, 0
 ; CHECK-NEXT: jalr zero, ra, 0
   ret float %b
 }
@@ -32,23 +32,21 @@ define i64 @return_i64(i64 %a) {
 define i32 @stack_args() {
 ; CHECK-LABEL: stack_args:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: addi sp, sp, -32
-; CHECK-NEXT: lui t0, 264704
-; CHECK-NEXT: sw ra, 28(sp) # 4-byte Folded Spill
+; CHECK-NEXT: addi sp, sp, -16
 ; CHECK-NEXT: addi a0, zero, 1
-; CHECK-NEXT: lui a1, 260096
-; CHECK-NEXT: addi a2, zero, 2
-; CHECK-NEXT: lui a3, 262144
-; CHECK-NEXT: addi a4, zero, 3
-; CHECK-NEXT: lui a5, 263168
-; CHECK-NEXT: addi a6, zero, 4
-; CHECK-NEXT: lui a7, 264192
-; CHECK-NEXT: sw t0, 4(sp)
-; CHECK-NEXT: addi t0, zero, 5
-; CHECK-NEXT: sw t0, 0(sp)
+; CHECK-NEXT: lui t0, 260096
+; CHECK-NEXT: addi a1, zero, 2
+; CHECK-NEXT: lui t1, 262144
+; CHECK-NEXT: addi a2, zero, 3
+; CHECK-NEXT: lui t2, 263168
+; CHECK-NEXT: addi a3, zero, 4
+; CHECK-NEXT: lui t3, 264192
+; CHECK-NEXT: addi a4, zero, 5
+; CHECK-NEXT: lui t4, 264704
+; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: jal ra, callee
-; CHECK-NEXT: lw ra, 28(sp) # 4-byte Folded Reload
-; CHECK-NEXT: addi sp, sp, 32
+; CHECK-NEXT: lw ra, 12(sp) # 4-byte Folded Reload
+; CHECK-NEXT: addi sp, sp, 16
 ; CHECK-NEXT: jalr zero, ra, 0
   %r = call i32 @callee(i32 1, float 1.0, i32 2, float 2.0, i32 3, float 3.0, i32 4,
                         float 4.0, i32 5, float 5.0)

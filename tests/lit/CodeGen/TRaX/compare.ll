@@ -95,42 +95,42 @@ define i32 @uge(i32 %a, i32 %b) { %c = icmp uge i32 %a, %b
 define i32 @foeq(float %a, float %b) { %c = fcmp oeq float %a, %b
 ; CHECK-LABEL: foeq:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: feq a0, a0, a1
+; CHECK-NEXT: feq a0, t0, t1
 ; CHECK-NEXT: jalr zero, ra, 0
   %r = zext i1 %c to i32
   ret i32 %r }
 define i32 @folt(float %a, float %b) { %c = fcmp olt float %a, %b
 ; CHECK-LABEL: folt:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: flt a0, a0, a1
+; CHECK-NEXT: flt a0, t0, t1
 ; CHECK-NEXT: jalr zero, ra, 0
   %r = zext i1 %c to i32
   ret i32 %r }
 define i32 @fole(float %a, float %b) { %c = fcmp ole float %a, %b
 ; CHECK-LABEL: fole:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: fle a0, a0, a1
+; CHECK-NEXT: fle a0, t0, t1
 ; CHECK-NEXT: jalr zero, ra, 0
   %r = zext i1 %c to i32
   ret i32 %r }
 define i32 @fogt(float %a, float %b) { %c = fcmp ogt float %a, %b
 ; CHECK-LABEL: fogt:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: flt a0, a1, a0
+; CHECK-NEXT: flt a0, t1, t0
 ; CHECK-NEXT: jalr zero, ra, 0
   %r = zext i1 %c to i32
   ret i32 %r }
 define i32 @foge(float %a, float %b) { %c = fcmp oge float %a, %b
 ; CHECK-LABEL: foge:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: fle a0, a1, a0
+; CHECK-NEXT: fle a0, t1, t0
 ; CHECK-NEXT: jalr zero, ra, 0
   %r = zext i1 %c to i32
   ret i32 %r }
 define i32 @fune(float %a, float %b) { %c = fcmp une float %a, %b
 ; CHECK-LABEL: fune:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: feq t0, a0, a1
+; CHECK-NEXT: feq t0, t0, t1
 ; CHECK-NEXT: xori a0, t0, 1
 ; CHECK-NEXT: jalr zero, ra, 0
   %r = zext i1 %c to i32
@@ -138,9 +138,9 @@ define i32 @fune(float %a, float %b) { %c = fcmp une float %a, %b
 define i32 @funo(float %a, float %b) { %c = fcmp uno float %a, %b
 ; CHECK-LABEL: funo:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: feq t0, a1, a1
-; CHECK-NEXT: feq t1, a0, a0
-; CHECK-NEXT: and t0, t1, t0
+; CHECK-NEXT: feq t1, t1, t1
+; CHECK-NEXT: feq t0, t0, t0
+; CHECK-NEXT: and t0, t0, t1
 ; CHECK-NEXT: xori a0, t0, 1
 ; CHECK-NEXT: jalr zero, ra, 0
   %r = zext i1 %c to i32
@@ -148,16 +148,16 @@ define i32 @funo(float %a, float %b) { %c = fcmp uno float %a, %b
 define i32 @ford(float %a, float %b) { %c = fcmp ord float %a, %b
 ; CHECK-LABEL: ford:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: feq t0, a1, a1
-; CHECK-NEXT: feq t1, a0, a0
-; CHECK-NEXT: and a0, t1, t0
+; CHECK-NEXT: feq t1, t1, t1
+; CHECK-NEXT: feq t0, t0, t0
+; CHECK-NEXT: and a0, t0, t1
 ; CHECK-NEXT: jalr zero, ra, 0
   %r = zext i1 %c to i32
   ret i32 %r }
 define i32 @fult(float %a, float %b) { %c = fcmp ult float %a, %b
 ; CHECK-LABEL: fult:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: fle t0, a1, a0
+; CHECK-NEXT: fle t0, t1, t0
 ; CHECK-NEXT: xori a0, t0, 1
 ; CHECK-NEXT: jalr zero, ra, 0
   %r = zext i1 %c to i32

@@ -43,21 +43,21 @@ define i32 @int_min() { ret i32 -2147483648 }
 define float @fzero() { ret float 0.0 }
 ; CHECK-LABEL: fzero:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: addi a0, zero, 0
+; CHECK-NEXT: addi t0, zero, 0
 ; CHECK-NEXT: jalr zero, ra, 0
 define float @fone() { ret float 1.0 }
 ; CHECK-LABEL: fone:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: lui a0, 260096
+; CHECK-NEXT: lui t0, 260096
 ; CHECK-NEXT: jalr zero, ra, 0
 define float @fodd() { ret float 0x3FB99999A0000000 }
 ; CHECK-LABEL: fodd:
 ; CHECK-NEXT: # %bb.0:
 ; CHECK-NEXT: lui t0, 253132
-; CHECK-NEXT: addi a0, t0, 3277
+; CHECK-NEXT: addi t0, t0, 3277
 ; CHECK-NEXT: jalr zero, ra, 0
 define float @fnegzero() { ret float -0.0 }
 ; CHECK-LABEL: fnegzero:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: lui a0, 524288
+; CHECK-NEXT: lui t0, 524288
 ; CHECK-NEXT: jalr zero, ra, 0

@@ -56,7 +56,7 @@ define i32 @lhu(ptr %p) {
 define float @lw_f32(ptr %p) {
 ; CHECK-LABEL: lw_f32:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: lw a0, 0(a0)
+; CHECK-NEXT: lw t0, 0(a0)
 ; CHECK-NEXT: jalr zero, ra, 0
   %v = load float, ptr %p
   ret float %v
@@ -67,7 +67,7 @@ define void @stores(ptr %p, i32 %v, float %f) {
 ; CHECK-NEXT: sb a1, 0(a0)
 ; CHECK-NEXT: sh a1, 2(a0)
 ; CHECK-NEXT: sw a1, 4(a0)
-; CHECK-NEXT: sw a2, 8(a0)
+; CHECK-NEXT: sw t0, 8(a0)
 ; CHECK-NEXT: jalr zero, ra, 0
   %t8 = trunc i32 %v to i8
   store i8 %t8, ptr %p
@@ -108,7 +108,7 @@ define float @global_index(i32 %i) {
 ; CHECK-NEXT: slli t1, a0, 2
 ; CHECK-NEXT: addi t0, t0, %lo(table)
 ; CHECK-NEXT: add t0, t1, t0
-; CHECK-NEXT: lw a0, 0(t0)
+; CHECK-NEXT: lw t0, 0(t0)
 ; CHECK-NEXT: jalr zero, ra, 0
   %p = getelementptr [64 x float], ptr @table, i32 0, i32 %i
   %v = load float, ptr %p
@@ -131,7 +131,7 @@ define float @loadf_ptr(ptr addrspace(1) %p) {
 ; CHECK-LABEL: loadf_ptr:
 ; CHECK-NEXT: # %bb.0:
 ; CHECK-NEXT: srli t0, a0, 2
-; CHECK-NEXT: ldg a0, 2(t0)
+; CHECK-NEXT: ldg t0, 2(t0)
 ; CHECK-NEXT: jalr zero, ra, 0
   %q = getelementptr float, ptr addrspace(1) %p, i32 2
   %v = load float, ptr addrspace(1) %q
@@ -140,8 +140,8 @@ define float @loadf_ptr(ptr addrspace(1) %p) {
 define void @storef(float %v, i32 %base, i32 %i) {
 ; CHECK-LABEL: storef:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: add t0, a1, a2
-; CHECK-NEXT: stg a0, 0(t0)
+; CHECK-NEXT: add t1, a0, a1
+; CHECK-NEXT: stg t0, 0(t1)
 ; CHECK-NEXT: jalr zero, ra, 0
   %w = add i32 %base, %i
   %a = shl i32 %w, 2

@@ -6,11 +6,11 @@
 
 define float @swap_then_sub(float %a, float %b) {
 ; CHECK-LABEL: swap_then_sub:
-; CHECK: flt [[C:[at][0-9]+]], a1, a0
+; CHECK: flt [[C:[at][0-9]+]], t1, t0
 ; CHECK-COUNT-1: bne [[C]], zero,
 ; CHECK-NOT: bne
 ; CHECK-NOT: beq
-; CHECK: fsub a0,
+; CHECK: fsub t0,
 ; CHECK-NEXT: jalr zero, ra, 0
   %c = fcmp ogt float %a, %b
   %lo = select i1 %c, float %b, float %a

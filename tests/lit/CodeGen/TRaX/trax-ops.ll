@@ -47,13 +47,13 @@ define i32 @ids() {
 define float @special(float %x) {
 ; APPROX-LABEL: special:
 ; APPROX-NEXT: # %bb.0:
-; APPROX-NEXT: frsqrta t0, a0
-; APPROX-NEXT: frcpa a0, t0
+; APPROX-NEXT: frsqrta t0, t0
+; APPROX-NEXT: frcpa t0, t0
 ; APPROX-NEXT: jalr zero, ra, 0
 ; CHECK-LABEL: special:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: frsqrt t0, a0
-; CHECK-NEXT: frcp a0, t0
+; CHECK-NEXT: frsqrt t0, t0
+; CHECK-NEXT: frcp t0, t0
 ; CHECK-NEXT: jalr zero, ra, 0
   %a = call float @__trax_rsqrt(float %x)
   %b = call float @__trax_rcp(float %a)
@@ -65,13 +65,13 @@ define float @rand2() {
 ; APPROX-NEXT: # %bb.0:
 ; APPROX-NEXT: rand t0
 ; APPROX-NEXT: rand t1
-; APPROX-NEXT: fsub a0, t0, t1
+; APPROX-NEXT: fsub t0, t0, t1
 ; APPROX-NEXT: jalr zero, ra, 0
 ; CHECK-LABEL: rand2:
 ; CHECK-NEXT: # %bb.0:
 ; CHECK-NEXT: rand t0
 ; CHECK-NEXT: rand t1
-; CHECK-NEXT: fsub a0, t0, t1
+; CHECK-NEXT: fsub t0, t0, t1
 ; CHECK-NEXT: jalr zero, ra, 0
   %a = call float @__trax_rand()
   %b = call float @__trax_rand()
@@ -94,14 +94,14 @@ define void @printing(i32 %i, float %f, ptr %fmt, ptr %args) {
 ; APPROX-LABEL: printing:
 ; APPROX-NEXT: # %bb.0:
 ; APPROX-NEXT: printi a0
-; APPROX-NEXT: printf a1
-; APPROX-NEXT: print a2, a3
+; APPROX-NEXT: printf t0
+; APPROX-NEXT: print a1, a2
 ; APPROX-NEXT: jalr zero, ra, 0
 ; CHECK-LABEL: printing:
 ; CHECK-NEXT: # %bb.0:
 ; CHECK-NEXT: printi a0
-; CHECK-NEXT: printf a1
-; CHECK-NEXT: print a2, a3
+; CHECK-NEXT: printf t0
+; CHECK-NEXT: print a1, a2
 ; CHECK-NEXT: jalr zero, ra, 0
   call void @__trax_printi(i32 %i)
   call void @__trax_printf(float %f)
