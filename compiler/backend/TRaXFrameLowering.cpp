@@ -3,6 +3,7 @@
 #include "TRaXFrameLowering.h"
 #include "TRaX.h"
 #include "TRaXInstrInfo.h"
+#include "TRaXMachineFunctionInfo.h"
 #include "TRaXSubtarget.h"
 #include "llvm/CodeGen/MachineFrameInfo.h"
 #include "llvm/CodeGen/MachineFunction.h"
@@ -151,15 +152,36 @@ void TRaXFrameLowering::determineCalleeSaves(MachineFunction &MF,
     SavedRegs.set(TRaX::R3);
 }
 
+// Slots for the register scavenger go next to the register that addresses the frame:
+// sp, unless variable-sized objects make it fp (= the incoming sp).
+bool TRaXFrameLowering::allocateScavengingFrameIndexesNearIncomingSP(
+    const MachineFunction &MF) const {
+  return hasFP(MF) && MF.getFrameInfo().hasVarSizedObjects();
+}
+
 // A frame whose far end the 14-bit offset cannot reach may need a scratch register
-// anywhere; give the scavenger an emergency slot near sp.
+// anywhere; give the scavenger an emergency slot near sp. A function so large that a
+// jump may exceed jal's +-2 MiB gets a slot for the register such a jump borrows when
+// none is free (TRaXInstrInfo::insertIndirectBranch); half the reach, as branch
+// relaxation can still grow the code.
 void TRaXFrameLowering::processFunctionBeforeFrameFinalized(
     MachineFunction &MF, RegScavenger *RS) const {
   MachineFrameInfo &MFI = MF.getFrameInfo();
+  const TargetRegisterInfo &TRI = *MF.getSubtarget().getRegisterInfo();
+  const TargetInstrInfo &TII = *MF.getSubtarget().getInstrInfo();
+  const TargetRegisterClass &RC = TRaX::GPRRegClass;
+  uint64_t CodeSize = 0;
+  for (const MachineBasicBlock &MBB : MF)
+    for (const MachineInstr &MI : MBB)
+      CodeSize += TII.getInstSizeInBytes(MI);
+  if (CodeSize >= (uint64_t(1) << 20)) {
+    int FI = MFI.CreateStackObject(TRI.getSpillSize(RC), TRI.getSpillAlign(RC), false);
+    MF.getInfo<TRaXMachineFunctionInfo>()->setBranchRelaxationScratchFrameIndex(FI);
+    if (RS)
+      RS->addScavengingFrameIndex(FI); // placed near sp; never live at the same time
+  }
   if (!RS || isInt<13>(MFI.estimateStackSize(MF)))
     return;
-  const TargetRegisterInfo &TRI = *MF.getSubtarget().getRegisterInfo();
-  const TargetRegisterClass &RC = TRaX::GPRRegClass;
   int FI = MFI.CreateStackObject(TRI.getSpillSize(RC), TRI.getSpillAlign(RC),
                                  false);
   RS->addScavengingFrameIndex(FI);

@@ -3,6 +3,7 @@
 #include "TRaXInstrInfo.h"
 #include "MCTargetDesc/TRaXBaseInfo.h"
 #include "TRaX.h"
+#include "TRaXMachineFunctionInfo.h"
 #include "TRaXSubtarget.h"
 #include "llvm/ADT/STLExtras.h"
 #include "llvm/ADT/SmallPtrSet.h"
@@ -356,18 +357,44 @@ void TRaXInstrInfo::insertIndirectBranch(MachineBasicBlock &MBB,
                                                Lui.getIterator(),
                                                /*RestoreAfter=*/false, 0,
                                                /*AllowSpill=*/false);
-  if (!Reg) {
-    // 64 registers make this all but impossible; say so rather than guess one.
-    MF.getFunction().getContext().diagnose(DiagnosticInfoUnsupported(
-        MF.getFunction(),
-        "a jump spans more than 512K instructions and no register is free "
-        "for its address",
-        DL));
-    Reg = TRaX::R1;
+  if (Reg) {
+    MRI.replaceRegWith(Scratch, Reg);
+    MRI.clearVirtRegs();
+    RS->setRegUsed(Reg);
+    return;
   }
+
+  // Every register is live here: borrow s27, saving it in the slot that frame lowering
+  // reserved for this; the jump goes to RestoreBB, which reloads it before falling
+  // into DestBB (LLVM's BranchRelaxation places it there).
+  Reg = TRaX::R63;
   MRI.replaceRegWith(Scratch, Reg);
   MRI.clearVirtRegs();
-  RS->setRegUsed(Reg);
+  int FI = MF.getInfo<TRaXMachineFunctionInfo>()->getBranchRelaxationScratchFrameIndex();
+  Register FrameReg;
+  int64_t Offset = FI < 0 ? 0
+                          : MF.getSubtarget()
+                                .getFrameLowering()
+                                ->getFrameIndexReference(MF, FI, FrameReg)
+                                .getFixed();
+  if (FI < 0 || !isInt<14>(Offset)) {
+    MF.getFunction().getContext().diagnose(DiagnosticInfoUnsupported(
+        MF.getFunction(),
+        "a jump spans more than 512K instructions, no register is free for its "
+        "address and no stack slot within reach can hold one",
+        DL));
+    return;
+  }
+  const TargetRegisterInfo *TRI = MF.getSubtarget().getRegisterInfo();
+  storeRegToStackSlot(MBB, Lui.getIterator(), Reg, /*IsKill=*/true, FI,
+                      &TRaX::GPRRegClass, TRI, Register());
+  TRI->eliminateFrameIndex(std::prev(Lui.getIterator()), /*SPAdj=*/0,
+                           /*FIOperandNum=*/1);
+  Lui.getOperand(1).setMBB(&RestoreBB);
+  std::next(Lui.getIterator())->getOperand(2).setMBB(&RestoreBB);
+  loadRegFromStackSlot(RestoreBB, RestoreBB.end(), Reg, FI, &TRaX::GPRRegClass, TRI,
+                       Register());
+  TRI->eliminateFrameIndex(RestoreBB.back(), /*SPAdj=*/0, /*FIOperandNum=*/1);
 }
 
 unsigned TRaXInstrInfo::getInstSizeInBytes(const MachineInstr &MI) const {
