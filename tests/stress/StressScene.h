@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -166,6 +168,8 @@ private:
   static std::filesystem::path writeObj(const Mesh &mesh,
                                         const std::filesystem::path &model) {
     std::FILE *obj = std::fopen(model.c_str(), "w");
+    if (!obj)
+      throw std::runtime_error("cannot write " + model.string());
     for (const auto &v : floatVertices(mesh))
       std::fprintf(obj, "v %.9g %.9g %.9g\n", v[0], v[1], v[2]);
     for (const auto &f : mesh.faces)
