@@ -91,7 +91,7 @@ StepResult runSlice(ThreadState &t, const ExecContext &ctx, uint64_t budget,
     goto out;                                                                  \
   } while (0)
 #define CLOCK() static_cast<uint32_t>(t.executed + (budget - left) - 1)
-#include "SemanticsBindings.inc"
+#include "trax/sim/SemanticsBindings.inc"
 #define PRINT(fmt, args)                                                       \
   do {                                                                         \
     if (!executePrint(t, ctx, (fmt), (args))) {                                \
