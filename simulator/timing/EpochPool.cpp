@@ -5,6 +5,7 @@ namespace trax::timing {
 namespace {
 // Spin this many times before yielding the core.
 constexpr unsigned SpinsBeforeYield = 2000;
+constexpr uint32_t Closed = 0xffffffffu;
 
 template <typename Done> void waitUntil(Done done) {
   for (unsigned spins = 0; !done(); ++spins)
@@ -13,9 +14,11 @@ template <typename Done> void waitUntil(Done done) {
 }
 } // namespace
 
-EpochPool::EpochPool(unsigned workers) : workers_(workers ? workers : 1) {
+EpochPool::EpochPool(unsigned workers)
+    : workers_(workers ? workers : 1),
+      shares_(std::make_unique<Share[]>(workers_)) {
   for (unsigned w = 1; w < workers_; ++w)
-    threads_.emplace_back([this] { workerLoop(); });
+    threads_.emplace_back([this, w] { workerLoop(w); });
 }
 
 EpochPool::~EpochPool() {
@@ -24,20 +27,28 @@ EpochPool::~EpochPool() {
     t.join();
 }
 
-// Claims and runs items of `epoch` until none is left (or the epoch is over).
-void EpochPool::claim(uint64_t epoch) {
-  uint64_t t = ticket_.load(std::memory_order_acquire);
-  for (;;) {
-    if ((t >> 32) != epoch ||
-        (t & 0xffffffffu) >= count_.load(std::memory_order_seq_cst))
-      return;
-    if (!ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel,
-                                       std::memory_order_acquire))
-      continue;
-    (*item_.load(std::memory_order_relaxed))(
-        static_cast<uint32_t>(t & 0xffffffffu));
-    done_.fetch_add(1, std::memory_order_acq_rel);
-    t = ticket_.load(std::memory_order_acquire);
+// Claims and runs items of `epoch`, first from share `home`, then from the
+// others, until none is left (or the epoch is over).
+void EpochPool::claim(uint64_t epoch, unsigned home) {
+  for (unsigned k = 0; k < workers_; ++k) {
+    Share &share = shares_[(home + k) % workers_];
+    uint64_t t = share.ticket.load(std::memory_order_acquire);
+    for (;;) {
+      // A ticket of another epoch (or one being set up) fails here or in the
+      // compare-exchange: the set-up closes every ticket before it changes an
+      // end.
+      if ((t >> 32) != epoch || (t & Closed) == Closed ||
+          (t & Closed) >= share.end.load(std::memory_order_seq_cst))
+        break;
+      if (!share.ticket.compare_exchange_weak(t, t + 1,
+                                              std::memory_order_acq_rel,
+                                              std::memory_order_acquire))
+        continue;
+      (*item_.load(std::memory_order_relaxed))(
+          static_cast<uint32_t>(t & Closed));
+      done_.fetch_add(1, std::memory_order_acq_rel);
+      t = share.ticket.load(std::memory_order_acquire);
+    }
   }
 }
 
@@ -48,33 +59,38 @@ void EpochPool::run(uint32_t count, const std::function<void(uint32_t)> &item) {
     return;
   }
   // The previous epoch is complete (done_ == its count), but a worker may still
-  // hold its last ticket and be about to compare it with count_. Close the
-  // ticket first (a new epoch with no item left), so that a claim with the old
-  // ticket fails even if it reads the new count.
+  // hold one of its tickets and be about to compare it with an end. Close every
+  // ticket first, so that a claim with an old ticket fails even if it reads a
+  // new end.
   ++epoch_;
-  ticket_.store((epoch_ << 32) | 0xffffffffu, std::memory_order_seq_cst);
-  count_.store(count, std::memory_order_seq_cst);
+  for (unsigned w = 0; w < workers_; ++w)
+    shares_[w].ticket.store((epoch_ << 32) | Closed, std::memory_order_seq_cst);
   item_.store(&item, std::memory_order_relaxed);
   done_.store(0, std::memory_order_relaxed);
-  ticket_.store(epoch_ << 32, std::memory_order_release);
-  claim(epoch_);
+  for (unsigned w = 0; w < workers_; ++w) {
+    const uint32_t begin = static_cast<uint32_t>(uint64_t(count) * w / workers_);
+    const uint32_t end =
+        static_cast<uint32_t>(uint64_t(count) * (w + 1) / workers_);
+    shares_[w].end.store(end, std::memory_order_seq_cst);
+    shares_[w].ticket.store((epoch_ << 32) | begin, std::memory_order_release);
+  }
+  epochOpen_.store(epoch_, std::memory_order_release);
+  claim(epoch_, 0);
   waitUntil([&] { return done_.load(std::memory_order_acquire) == count; });
 }
 
-void EpochPool::workerLoop() {
+void EpochPool::workerLoop(unsigned home) {
   uint64_t seen = 0;
   for (;;) {
     uint64_t epoch = 0;
     waitUntil([&] {
-      const uint64_t t = ticket_.load(std::memory_order_acquire);
-      epoch = t >> 32;
-      const bool open = (t & 0xffffffffu) != 0xffffffffu; // not being set up
-      return (open && epoch != seen) || stop_.load(std::memory_order_acquire);
+      epoch = epochOpen_.load(std::memory_order_acquire);
+      return epoch != seen || stop_.load(std::memory_order_acquire);
     });
     if (stop_.load(std::memory_order_acquire))
       return;
     seen = epoch;
-    claim(epoch);
+    claim(epoch, home);
   }
 }
 

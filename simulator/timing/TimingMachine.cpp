@@ -1,6 +1,7 @@
 #include "trax/timing/TimingMachine.h"
 
 #include "trax/isa/Disassembler.h"
+#include "trax/sim/StepInline.h"
 #include "trax/timing/EpochPool.h"
 
 #include <algorithm>
@@ -112,7 +113,8 @@ struct SyncRequest {
   uint32_t tm, tp;
 };
 
-struct Tm {
+// Cache-line aligned: host threads run neighbouring TMs at the same time.
+struct alignas(64) Tm {
   uint32_t index = 0;
   std::vector<Tp> tps;
   // First cycle worth an issue attempt per TP (Never: blocked or done), apart
@@ -141,6 +143,9 @@ struct Tm {
   CacheTags l1;
   std::vector<uint32_t> l1BankLine; // line + 1 read by each bank this cycle
   std::vector<uint8_t> fetchUsed;   // per icache bank, this cycle
+  // The fetchUsed entries that are not 0 (reset at the next cycle's start).
+  std::vector<uint16_t> fetchTouched;
+  uint32_t fetchTouchedCount = 0;
   // Instruction caches with a capacity: per line slot, the line held + 1 (0:
   // empty) and the cycle its fill completes.
   std::vector<uint32_t> icacheLine;
@@ -380,6 +385,7 @@ TimingMachine::Impl::Impl(const sim::Program &program,
     tm.l1BankLine.assign(l1.banks, 0);
     tm.fetchUsed.assign(size_t(config_.icache.count) * config_.icache.banks, 0);
     tm.fetchWaiters.assign(tm.fetchUsed.size(), 0);
+    tm.fetchTouched.assign(tm.fetchUsed.size(), 0);
     tm.icacheLine.assign(size_t(config_.icache.count) * icacheLines_, 0);
     tm.icacheReady.assign(tm.icacheLine.size(), 0);
   }
@@ -442,7 +448,8 @@ void TimingMachine::Impl::finishThread(Tm &tm, uint32_t p, uint64_t cycle) {
 // pipeline's checks in order (operands, functional unit, instruction fetch, L1
 // bank), then execution.
 template <bool Profiled>
-inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
+[[gnu::always_inline]] inline Filled
+TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   Tp &tp = tm.tps[p];
   uint64_t &wake = tm.wake[p];
   ThreadState &t = *tp.t;
@@ -550,11 +557,14 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
     if (before != Stall::IcacheMiss)
       ++s.icache.hits;
   }
+  if (fetch == 0)
+    tm.fetchTouched[tm.fetchTouchedCount++] =
+        static_cast<uint16_t>(tp.fetchBase + ti.fetchBank);
   if (++fetch == ic.fetchesPerBank)
     filled.fetch = static_cast<uint16_t>(tp.fetchBase + ti.fetchBank);
   if (ti.pooled && ++tm.unitUsed[ti.unit] == unitCount_[ti.unit])
     filled.unit = ti.unit;
-  const StepResult r = sim::step(t, ctx_, false);
+  const StepResult r = sim::stepInline<false>(t, ctx_);
   tp.pc = t.pc;
   ++s.issued;
   if constexpr (Profiled) {
@@ -678,7 +688,8 @@ inline Filled TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
 // touching its state; else a full issue attempt. Keeps the wait record and the
 // TM's per-unit waiter masks up to date.
 template <bool Profiled>
-inline Filled TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
+[[gnu::always_inline]] inline Filled
+TimingMachine::Impl::visit(Tm &tm, uint32_t p, uint64_t now) {
   WaitFor &w = tm.waiting[p];
   if ((w.kind == WaitFor::Unit && tm.unitUsed[w.unit] >= unitCount_[w.unit]) ||
       (w.kind == WaitFor::Fetch && tm.fetchUsed[w.fetch] >= fetchesPerBank_)) {
@@ -718,7 +729,9 @@ template <bool Profiled> void TimingMachine::Impl::runTm(Tm &tm) {
   uint64_t now = std::max(tm.reached, tm.nextWake);
   while (now < tm.limit) {
     tm.unitUsed.fill(0);
-    std::fill(tm.fetchUsed.begin(), tm.fetchUsed.end(), 0);
+    for (uint32_t k = 0; k < tm.fetchTouchedCount; ++k)
+      tm.fetchUsed[tm.fetchTouched[k]] = 0;
+    tm.fetchTouchedCount = 0;
     std::fill(tm.l1BankLine.begin(), tm.l1BankLine.end(), 0);
     uint64_t next = Never;
     // Rotating priority: TP (now mod n) goes first, then the following ones.
