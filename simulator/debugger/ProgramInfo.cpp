@@ -927,6 +927,26 @@ static Place variablePlace(DWARFDie v, const FrameScope &s, const FrameRegisters
   return evaluateExpression(chosen->Expr, *v.getDwarfUnit(), regs, local, s.frameBase);
 }
 
+bool ProgramInfo::returnsFloat(const Frame &frame, const LocalReader &local) const {
+  FrameScope s = scopeOf(impl_.get(), frame, local);
+  if (s.chain.empty())
+    return false;
+  DWARFDie type = dieType(s.chain.back()); // the physical function's subprogram
+  for (unsigned depth = 0; type.isValid() && depth < 16; ++depth) {
+    auto tag = type.getTag();
+    if (tag != dw::DW_TAG_typedef && tag != dw::DW_TAG_const_type &&
+        tag != dw::DW_TAG_volatile_type)
+      break;
+    type = dieType(type);
+  }
+  if (!type.isValid() || type.getTag() != dw::DW_TAG_base_type)
+    return false;
+  auto encoding = type.find(dw::DW_AT_encoding);
+  auto size = type.find(dw::DW_AT_byte_size);
+  return encoding && size && encoding->getAsUnsignedConstant() == dw::DW_ATE_float &&
+         size->getAsUnsignedConstant() == 4;
+}
+
 std::vector<Variable> ProgramInfo::variables(const Frame &frame, const LocalReader &local,
                                              bool params, bool locals) const {
   std::vector<Variable> out;
