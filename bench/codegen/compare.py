@@ -4,12 +4,16 @@
   bench/codegen/compare.py [--build DIR] [--check] [file.c ...]
 
 Each C file (default: bench/codegen/*.c) is compiled once by clang-19 for rv32imf at -O2
-to LLVM IR. That IR goes to llc-19 -mtriple=riscv32 -mattr=+m,+f, and, retargeted (triple
-changed, RISC-V function attributes dropped; the data layouts are identical), to trax-llc
--O2 with and without +fma. Per function it prints a Markdown table of static instruction
-counts, spill/reload instructions, and spills/reloads the register allocator reports
-inside loops. --check exits 1 when TRaX +fma needs more instructions than rv32imf for a
-function, or spills inside a loop.
+to LLVM IR. The comparison is feature-matched, in two pairs on that same IR:
+  - TRaX's default chip (no FMA unit: trax-llc -O2) against rv32imf without fused
+    multiply-add (llc-19 -mtriple=riscv32 -mattr=+m,+f --fp-contract=off: llvm.fmuladd
+    becomes fmul + fadd, as on TRaX; the script checks that no fmadd is left);
+  - TRaX +fma (trax-llc -O2 -mattr=+fma) against rv32imf as it is (fmadd.s for fmuladd).
+The IR is retargeted for TRaX (triple changed, RISC-V function attributes dropped; the
+data layouts are identical). Per function it prints a Markdown table of static
+instruction counts, spill/reload instructions, and spills/reloads the register allocator
+reports inside loops. --check exits 1 when TRaX needs more instructions than rv32imf in
+either pair for a function, or spills inside a loop.
 """
 import argparse
 import glob
@@ -80,6 +84,11 @@ def compile_variant(cmd, asm, remarks):
     return count_asm(asm), loop_spills(remarks)
 
 
+def fused_ops(asm):
+    """Number of fused multiply-add instructions in an assembly file (either target)."""
+    return len(re.findall(r"^\tf(?:n?madd|n?msub)(?:\.s)?\s", open(asm).read(), re.M))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -101,9 +110,13 @@ def main():
                  "-mabi=ilp32f", "-O2", "-emit-llvm", "-S", src, "-o", rv_ll])
             trax_ll = base + ".trax.ll"
             open(trax_ll, "w").write(retarget(open(rv_ll).read()))
-            rv, rv_loop = compile_variant(
-                [f"{LLVM_BIN}/llc", "-mtriple=riscv32", "-mattr=+m,+f", "-O2", rv_ll],
-                base + ".rv.s", base + ".rv.yaml")
+            rv_llc = [f"{LLVM_BIN}/llc", "-mtriple=riscv32", "-mattr=+m,+f", "-O2", rv_ll]
+            rv, rv_loop = compile_variant(rv_llc, base + ".rv.s", base + ".rv.yaml")
+            rn, rn_loop = compile_variant(rv_llc + ["--fp-contract=off"], base + ".rvn.s",
+                                          base + ".rvn.yaml")
+            if fused_ops(base + ".rvn.s"):
+                sys.exit(f"compare.py: --fp-contract=off left fused multiply-adds in "
+                         f"rv32imf's code for {src}")
             tx, tx_loop = compile_variant([trax_llc, "-O2", trax_ll], base + ".trax.s",
                                           base + ".trax.yaml")
             tf, tf_loop = compile_variant([trax_llc, "-O2", "-mattr=+fma", trax_ll],
@@ -111,24 +124,27 @@ def main():
             for f in rv:
                 if f not in tx:
                     continue
-                rows.append((os.path.basename(src), f, rv[f]["insns"], tx[f]["insns"],
-                             tf[f]["insns"], rv[f]["spills"], tx[f]["spills"],
-                             rv_loop.get(f, 0), tx_loop.get(f, 0), tf_loop.get(f, 0)))
-                if tf[f]["insns"] > rv[f]["insns"] or tf_loop.get(f, 0):
+                rows.append((os.path.basename(src), f, rn[f]["insns"], tx[f]["insns"],
+                             rv[f]["insns"], tf[f]["insns"], rn[f]["spills"],
+                             tx[f]["spills"], rn_loop.get(f, 0), tx_loop.get(f, 0),
+                             rv_loop.get(f, 0), tf_loop.get(f, 0)))
+                if (tx[f]["insns"] > rn[f]["insns"] or tf[f]["insns"] > rv[f]["insns"]
+                        or tx_loop.get(f, 0) or tf_loop.get(f, 0)):
                     bad.append(f)
 
-    print("| file | function | rv32imf | TRaX | TRaX +fma | spill/reload insns rv32 | "
-          "spill/reload insns TRaX | in-loop spills+reloads rv32 / TRaX / TRaX +fma |")
+    print("| file | function | rv32imf no fma | TRaX | rv32imf | TRaX +fma | "
+          "spill/reload insns rv32 / TRaX | "
+          "in-loop spills+reloads rv32 no fma / TRaX / rv32 / TRaX +fma |")
     print("|---|---|---|---|---|---|---|---|")
-    totals = [0, 0, 0]
+    totals = [0, 0, 0, 0]
     for r in rows:
-        totals = [totals[0] + r[2], totals[1] + r[3], totals[2] + r[4]]
-        print(f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]} | {r[5]} | {r[6]} | "
-              f"{r[7]} / {r[8]} / {r[9]} |")
-    print(f"| | **total** | {totals[0]} | {totals[1]} | {totals[2]} | | | |")
+        totals = [t + v for t, v in zip(totals, r[2:6])]
+        print(f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]} | {r[5]} | {r[6]} / {r[7]} | "
+              f"{r[8]} / {r[9]} / {r[10]} / {r[11]} |")
+    print(f"| | **total** | {totals[0]} | {totals[1]} | {totals[2]} | {totals[3]} | | |")
     if args.check and bad:
-        print(f"compare.py: TRaX +fma is worse than rv32imf for: {', '.join(bad)}",
-              file=sys.stderr)
+        print(f"compare.py: TRaX needs more instructions than rv32imf (or spills in a "
+              f"loop) for: {', '.join(bad)}", file=sys.stderr)
         return 1
     return 0
 
