@@ -61,7 +61,10 @@ int main(int argc, char **argv) {
                "prints assembly with each instruction's encoding (implies "
                "--filetype=asm)");
   App.add_option("--mattr", Features, "target features, e.g. +fma");
-  App.add_option("-I", IncludeDirs, "directory searched by .include");
+  // One directory per -I: a vector option would otherwise swallow the input
+  // file too (and assemble standard input).
+  App.add_option("-I", IncludeDirs, "directory searched by .include")
+      ->allow_extra_args(false);
   // llvm-mc spellings, so that lit tests read like LLVM's.
   for (int I = 1; I < argc; ++I) {
     static std::string Storage[64];

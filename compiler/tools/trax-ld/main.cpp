@@ -20,10 +20,14 @@ int main(int argc, char **argv) {
       ->capture_default_str();
   App.add_option("-e,--entry", Options.Entry, "entry symbol")
       ->capture_default_str();
+  // One value per -L/-l: a vector option would otherwise swallow the object
+  // files after it.
   App.add_option("-L,--library-path", LibraryPaths,
-                 "directory searched for -l libraries");
+                 "directory searched for -l libraries")
+      ->allow_extra_args(false);
   App.add_option("-l,--library", Libraries,
-                 "links lib<name>.a from a -L directory");
+                 "links lib<name>.a from a -L directory")
+      ->allow_extra_args(false);
   App.add_flag("--gc-sections", Options.GcSections,
                "removes sections not reachable from the entry point");
   App.add_option("--text-base", Options.TextBase,
@@ -40,7 +44,7 @@ int main(int argc, char **argv) {
     llvm::errs() << "trax-ld: error: " << E.what() << " (see trax-ld --help)\n";
     return 1;
   }
-  if (Inputs.empty()) {
+  if (Inputs.empty() && Libraries.empty()) {
     llvm::errs() << "trax-ld: error: no input files (see trax-ld --help)\n";
     return 1;
   }
