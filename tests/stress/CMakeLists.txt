@@ -18,21 +18,12 @@ endif()
 # axis-aligned rays (nonfinite/), built by trax-cc for the host and for TRaX like the samples;
 # no colour and no frame-buffer word may be NaN or infinite, and trax-sim must agree.
 if(TARGET trax-cc AND TARGET Python3::Interpreter)
-  include(${CMAKE_SOURCE_DIR}/cmake/TRaXFunctions.cmake)
-  set(TRAX_CC $<TARGET_FILE:trax-cc>)
-  file(GLOB_RECURSE stress_runtime_headers CONFIGURE_DEPENDS
-    ${CMAKE_SOURCE_DIR}/runtime/include/*)
-  set(TRAX_CC_DEPENDS trax-cc trax_runtime trax_host ${stress_runtime_headers}
-    ${CMAKE_SOURCE_DIR}/samples/cornell/cornell.cpp)
-  set(stress_no_trax NO_TRAX)
-  if(TARGET TRaX AND TARGET trax-ld)
-    list(APPEND TRAX_CC_DEPENDS TRaX trax-ld)
-    set(stress_no_trax)
-  endif()
+  include(${CMAKE_SOURCE_DIR}/cmake/TRaXInTree.cmake)
+  trax_use_in_tree_compiler(${CMAKE_SOURCE_DIR}/samples/cornell/cornell.cpp)
   trax_add_executable(stress-cornell-nonfinite
-    SOURCES nonfinite/CornellNonFinite.cpp HOST ${stress_no_trax})
+    SOURCES nonfinite/CornellNonFinite.cpp HOST ${TRAX_IN_TREE_NO_TRAX})
   set(stress_sim_args)
-  if(NOT stress_no_trax AND TARGET trax-sim)
+  if(NOT TRAX_IN_TREE_NO_TRAX AND TARGET trax-sim)
     set(stress_sim_args
       --program $<TARGET_PROPERTY:stress-cornell-nonfinite,TRAX_OUTPUT>
       --sim $<TARGET_FILE:trax-sim>)
