@@ -1,9 +1,9 @@
 //===-- TRaXCallingConv.td - TRaX calling convention -------*- tablegen -*-===//
 //
 // docs/isa.md "Software names (calling convention)": i32 and pointer arguments in
-// a0..a7, f32 arguments in their own eight registers fa0..fa7 (r12..r19), each class
+// a0..a7, f32 arguments in their own eight registers t0..t7 (r12..r19), each class
 // counting its own registers as in RISC-V's ilp32f; then 4-byte stack slots. Results:
-// i32 in a0/a1, f32 in fa0/fa1. One register file holds both, but separate argument
+// i32 in a0/a1, f32 in t0/t1. One register file holds both, but separate argument
 // registers let an int result and a float argument (or the reverse) each stay where
 // they arrive instead of being copied out of each other's way.
 //

@@ -589,7 +589,7 @@ SDValue TRaXTargetLowering::LowerCall(CallLoweringInfo &CLI,
   MachineFunction &MF = DAG.getMachineFunction();
   CLI.IsTailCall = false;
 
-  // Named i32 arguments in a0..a7 and f32 ones in fa0..fa7, then the stack; variadic
+  // Named i32 arguments in a0..a7 and f32 ones in t0..t7, then the stack; variadic
   // ones always on the stack.
   SmallVector<CCValAssign, 16> ArgLocs;
   CCState CCInfo(CLI.CallConv, CLI.IsVarArg, MF, ArgLocs, *DAG.getContext());
