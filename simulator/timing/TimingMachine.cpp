@@ -480,23 +480,28 @@ TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   charge(tp, now, s, row);
 
   // Scoreboard: every source, and the destination (no two writes of a register
-  // in flight).
-  uint64_t ready = tp.ready[ti.src[0]];
-  uint8_t waitReg = ti.src[0];
-  for (unsigned k = 1; k < 3; ++k)
-    if (tp.ready[ti.src[k]] > ready)
-      ready = tp.ready[ti.src[k]], waitReg = ti.src[k];
-  if (tp.ready[ti.rd] > ready)
-    ready = tp.ready[ti.rd], waitReg = ti.rd;
-  if (ready > now) {
-    const uint16_t producer = tp.producer[waitReg];
-    tp.stall = producer == static_cast<uint16_t>(isa::Op::LDG)
-                   ? Stall::Memory
-                   : Stall::Dependence;
-    tp.stallDetail = producer;
-    tp.stallSince = now;
-    wake = ready;
-    return filled;
+  // in flight). A TP that waited for a unit or a fetch slot passed it then, and
+  // its operands' ready cycles cannot have changed since (only its own issues
+  // and the resolution of loads still unresolved, which it did not use, write
+  // them).
+  if (before != Stall::Unit && before != Stall::Fetch) {
+    uint64_t ready = tp.ready[ti.src[0]];
+    uint8_t waitReg = ti.src[0];
+    for (unsigned k = 1; k < 3; ++k)
+      if (tp.ready[ti.src[k]] > ready)
+        ready = tp.ready[ti.src[k]], waitReg = ti.src[k];
+    if (tp.ready[ti.rd] > ready)
+      ready = tp.ready[ti.rd], waitReg = ti.rd;
+    if (ready > now) {
+      const uint16_t producer = tp.producer[waitReg];
+      tp.stall = producer == static_cast<uint16_t>(isa::Op::LDG)
+                     ? Stall::Memory
+                     : Stall::Dependence;
+      tp.stallDetail = producer;
+      tp.stallSince = now;
+      wake = ready;
+      return filled;
+    }
   }
   if (unitFull) {
     tp.stall = Stall::Unit;
