@@ -152,18 +152,18 @@ void TRaXFrameLowering::determineCalleeSaves(MachineFunction &MF,
     SavedRegs.set(TRaX::R3);
 }
 
-// Slots for the register scavenger go next to the register that addresses the frame:
-// sp, unless variable-sized objects make it fp (= the incoming sp).
+// Slots for the register scavenger go next to the register that addresses the
+// frame: sp, unless variable-sized objects make it fp (= the incoming sp).
 bool TRaXFrameLowering::allocateScavengingFrameIndexesNearIncomingSP(
     const MachineFunction &MF) const {
   return hasFP(MF) && MF.getFrameInfo().hasVarSizedObjects();
 }
 
-// A frame whose far end the 14-bit offset cannot reach may need a scratch register
-// anywhere; give the scavenger an emergency slot near sp. A function so large that a
-// jump may exceed jal's +-2 MiB gets a slot for the register such a jump borrows when
-// none is free (TRaXInstrInfo::insertIndirectBranch); half the reach, as branch
-// relaxation can still grow the code.
+// A frame whose far end the 14-bit offset cannot reach may need a scratch
+// register anywhere; give the scavenger an emergency slot near sp. A function
+// so large that a jump may exceed jal's +-2 MiB gets a slot for the register
+// such a jump borrows when none is free (TRaXInstrInfo::insertIndirectBranch);
+// half the reach, as branch relaxation can still grow the code.
 void TRaXFrameLowering::processFunctionBeforeFrameFinalized(
     MachineFunction &MF, RegScavenger *RS) const {
   MachineFrameInfo &MFI = MF.getFrameInfo();
@@ -175,10 +175,13 @@ void TRaXFrameLowering::processFunctionBeforeFrameFinalized(
     for (const MachineInstr &MI : MBB)
       CodeSize += TII.getInstSizeInBytes(MI);
   if (CodeSize >= (uint64_t(1) << 20)) {
-    int FI = MFI.CreateStackObject(TRI.getSpillSize(RC), TRI.getSpillAlign(RC), false);
-    MF.getInfo<TRaXMachineFunctionInfo>()->setBranchRelaxationScratchFrameIndex(FI);
+    int FI = MFI.CreateStackObject(TRI.getSpillSize(RC), TRI.getSpillAlign(RC),
+                                   false);
+    MF.getInfo<TRaXMachineFunctionInfo>()->setBranchRelaxationScratchFrameIndex(
+        FI);
+    // Placed near sp; the scavenger's own uses and a far jump's never overlap.
     if (RS)
-      RS->addScavengingFrameIndex(FI); // placed near sp; never live at the same time
+      RS->addScavengingFrameIndex(FI);
   }
   if (!RS || isInt<13>(MFI.estimateStackSize(MF)))
     return;

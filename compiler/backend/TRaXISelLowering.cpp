@@ -589,8 +589,8 @@ SDValue TRaXTargetLowering::LowerCall(CallLoweringInfo &CLI,
   MachineFunction &MF = DAG.getMachineFunction();
   CLI.IsTailCall = false;
 
-  // Named i32 arguments in a0..a7 and f32 ones in t0..t7, then the stack; variadic
-  // ones always on the stack.
+  // Named i32 arguments in a0..a7 and f32 ones in t0..t7, then the stack;
+  // variadic ones always on the stack.
   SmallVector<CCValAssign, 16> ArgLocs;
   CCState CCInfo(CLI.CallConv, CLI.IsVarArg, MF, ArgLocs, *DAG.getContext());
   for (unsigned I = 0, E = Outs.size(); I != E; ++I) {

@@ -88,8 +88,8 @@ Register TRaXInstrInfo::isStoreToStackSlot(const MachineInstr &MI,
   return Register();
 }
 
-// A copy of zero, directly or through copies of virtual registers (a PHI's constant
-// operand is a copy of a copy of r0).
+// A copy of zero, directly or through copies of virtual registers (a PHI's
+// constant operand is a copy of a copy of r0).
 static bool isCopyOfZero(const MachineInstr &MI) {
   const MachineRegisterInfo &MRI = MI.getMF()->getRegInfo();
   const MachineInstr *Def = &MI;
@@ -107,7 +107,8 @@ static bool isCopyOfZero(const MachineInstr &MI) {
 // Whether block B is in a cycle: control can come back to it.
 static bool inCycle(const MachineBasicBlock *B) {
   SmallPtrSet<const MachineBasicBlock *, 32> Seen;
-  SmallVector<const MachineBasicBlock *, 32> Work(B->succ_begin(), B->succ_end());
+  SmallVector<const MachineBasicBlock *, 32> Work(B->succ_begin(),
+                                                  B->succ_end());
   while (!Work.empty()) {
     const MachineBasicBlock *X = Work.pop_back_val();
     if (X == B)
@@ -119,12 +120,13 @@ static bool inCycle(const MachineBasicBlock *B) {
 }
 
 bool TRaXInstrInfo::shouldSink(const MachineInstr &MI) const {
-  // MachineSink splits a critical edge to sink a copy of zero feeding a PHI from this
-  // block: a new block, so a jump or a duplicated return, two instructions to save one.
-  // Outside loops (where each block runs at most once per call, so at most one
-  // instruction is saved at run time) that pays only when several edges bring zero
-  // into the same PHI (their blocks are identical and tail merging folds them into
-  // one); otherwise the zero stays where it is.
+  // MachineSink splits a critical edge to sink a copy of zero feeding a PHI
+  // from this block: a new block, so a jump or a duplicated return, two
+  // instructions to save one. Outside loops (where each block runs at most once
+  // per call, so at most one instruction is saved at run time) that pays only
+  // when several edges bring zero into the same PHI (their blocks are identical
+  // and tail merging folds them into one); otherwise the zero stays where it
+  // is.
   if (!isCopyOfZero(MI) || !MI.getOperand(0).getReg().isVirtual())
     return true;
   const MachineRegisterInfo &MRI = MI.getMF()->getRegInfo();
@@ -134,8 +136,9 @@ bool TRaXInstrInfo::shouldSink(const MachineInstr &MI) const {
   const MachineInstr &Use = *MRI.use_nodbg_operands(Dst).begin()->getParent();
   if (!Use.isPHI())
     return true;
-  // Only the split edge is at stake when the copy already sits in the predecessor the
-  // PHI names; from farther up, sinking shortens its live range for free.
+  // Only the split edge is at stake when the copy already sits in the
+  // predecessor the PHI names; from farther up, sinking shortens its live range
+  // for free.
   unsigned OpNo = MRI.use_nodbg_operands(Dst).begin()->getOperandNo();
   if (Use.getOperand(OpNo + 1).getMBB() != MI.getParent())
     return true;
@@ -364,13 +367,14 @@ void TRaXInstrInfo::insertIndirectBranch(MachineBasicBlock &MBB,
     return;
   }
 
-  // Every register is live here: borrow s27, saving it in the slot that frame lowering
-  // reserved for this; the jump goes to RestoreBB, which reloads it before falling
-  // into DestBB (LLVM's BranchRelaxation places it there).
+  // Every register is live here: borrow s27, saving it in the slot that frame
+  // lowering reserved for this; the jump goes to RestoreBB, which reloads it
+  // before falling into DestBB (LLVM's BranchRelaxation places it there).
   Reg = TRaX::R63;
   MRI.replaceRegWith(Scratch, Reg);
   MRI.clearVirtRegs();
-  int FI = MF.getInfo<TRaXMachineFunctionInfo>()->getBranchRelaxationScratchFrameIndex();
+  int FI = MF.getInfo<TRaXMachineFunctionInfo>()
+               ->getBranchRelaxationScratchFrameIndex();
   Register FrameReg;
   int64_t Offset = FI < 0 ? 0
                           : MF.getSubtarget()
@@ -392,8 +396,8 @@ void TRaXInstrInfo::insertIndirectBranch(MachineBasicBlock &MBB,
                            /*FIOperandNum=*/1);
   Lui.getOperand(1).setMBB(&RestoreBB);
   std::next(Lui.getIterator())->getOperand(2).setMBB(&RestoreBB);
-  loadRegFromStackSlot(RestoreBB, RestoreBB.end(), Reg, FI, &TRaX::GPRRegClass, TRI,
-                       Register());
+  loadRegFromStackSlot(RestoreBB, RestoreBB.end(), Reg, FI, &TRaX::GPRRegClass,
+                       TRI, Register());
   TRI->eliminateFrameIndex(RestoreBB.back(), /*SPAdj=*/0, /*FIOperandNum=*/1);
 }
 

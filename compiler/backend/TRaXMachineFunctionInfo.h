@@ -9,8 +9,8 @@ namespace llvm {
 class TRaXMachineFunctionInfo : public MachineFunctionInfo {
   /// Fixed stack object at the first variadic argument (va_start points there).
   int VarArgsFrameIndex = 0;
-  /// Slot where a far jump saves the register it borrows when none is free (-1: the
-  /// function is too small to need one).
+  /// Slot where a far jump saves the register it borrows when none is free (-1:
+  /// the function is too small to need one).
   int BranchRelaxationScratchFrameIndex = -1;
 
 public:

@@ -927,7 +927,8 @@ static Place variablePlace(DWARFDie v, const FrameScope &s, const FrameRegisters
   return evaluateExpression(chosen->Expr, *v.getDwarfUnit(), regs, local, s.frameBase);
 }
 
-bool ProgramInfo::returnsFloat(const Frame &frame, const LocalReader &local) const {
+bool ProgramInfo::returnsFloat(const Frame &frame,
+                               const LocalReader &local) const {
   FrameScope s = scopeOf(impl_.get(), frame, local);
   if (s.chain.empty())
     return false;
@@ -943,7 +944,8 @@ bool ProgramInfo::returnsFloat(const Frame &frame, const LocalReader &local) con
     return false;
   auto encoding = type.find(dw::DW_AT_encoding);
   auto size = type.find(dw::DW_AT_byte_size);
-  return encoding && size && encoding->getAsUnsignedConstant() == dw::DW_ATE_float &&
+  return encoding && size &&
+         encoding->getAsUnsignedConstant() == dw::DW_ATE_float &&
          size->getAsUnsignedConstant() == 4;
 }
 

@@ -391,10 +391,11 @@ bool Session::shouldStopBefore(const sim::ThreadState &t) {
     reportStop("", true);
     if (callDepth_ < 0 && finishFloat_) {
       char value[32];
-      std::snprintf(value, sizeof value, "%.9g", std::bit_cast<float>(t.regs[12]));
-      out_ << "Value returned is $t0 = " << value << " (" << hex8(t.regs[12]) << ")\n";
-    }
-    else if (callDepth_ < 0)
+      std::snprintf(value, sizeof value, "%.9g",
+                    std::bit_cast<float>(t.regs[12]));
+      out_ << "Value returned is $t0 = " << value << " (" << hex8(t.regs[12])
+           << ")\n";
+    } else if (callDepth_ < 0)
       out_ << "Value returned is $a0 = " << static_cast<int32_t>(t.regs[4]) << " ("
            << hex8(t.regs[4]) << ")\n";
     return true;
@@ -552,9 +553,11 @@ bool Session::startAction(const Command &c) {
       return false;
     }
     out_ << "Run till exit from " << frameLine(f[0], 0, true) << "\n";
-    // The physical frame that returns: a float result is in t0, any other in a0.
-    auto physical = std::find_if(f.begin(), f.end(), [](const Frame &x) { return !x.inlined; });
-    finishFloat_ = physical != f.end() && info_.returnsFloat(*physical, localReader(selected_));
+    // The physical frame returns: a float result in t0, any other in a0.
+    auto physical = std::find_if(f.begin(), f.end(),
+                                 [](const Frame &x) { return !x.inlined; });
+    finishFloat_ = physical != f.end() &&
+                   info_.returnsFloat(*physical, localReader(selected_));
     mode_ = Mode::Finish;
     break;
   }

@@ -86,8 +86,9 @@ public:
   // The variables visible in `frame` (parameters first). `params`/`locals` select which.
   std::vector<Variable> variables(const Frame &frame, const LocalReader &local, bool params,
                                   bool locals) const;
-  // Whether the function of physical frame `frame` returns a 32-bit float, which the
-  // calling convention returns in t0 (r12) rather than a0 (docs/isa.md).
+  // Whether the function of physical frame `frame` returns a 32-bit float,
+  // which the calling convention returns in t0 (r12) rather than a0
+  // (docs/isa.md).
   bool returnsFloat(const Frame &frame, const LocalReader &local) const;
   // Evaluates a print expression in `frame`: NAME, $REG, *E, &NAME, E.FIELD, E[N], E->FIELD,
   // a number. Throws std::runtime_error with a one-line reason.

@@ -100,7 +100,8 @@ private:
   uint32_t startLine_ = 0, startFile_ = 0;
   unsigned startInline_ = 0;
   uint32_t startFunctionPc_ = 0;
-  bool finishFloat_ = false; // finish: the returning function's result is a float (t0)
+  bool finishFloat_ =
+      false; // finish: the returning function's result is a float (t0)
   bool leftFunction_ = false; // the step left the function it started in (show the frame)
   uint32_t haltShown_ = ~0u;  // the thread whose halt was announced last
   unsigned inPrologue_ = 0; // step entered a function: instructions left to skip its prologue
