@@ -40,9 +40,8 @@ void EpochPool::claim(uint64_t epoch, unsigned home) {
       if ((t >> 32) != epoch || (t & Closed) == Closed ||
           (t & Closed) >= share.end.load(std::memory_order_seq_cst))
         break;
-      if (!share.ticket.compare_exchange_weak(t, t + 1,
-                                              std::memory_order_acq_rel,
-                                              std::memory_order_acquire))
+      if (!share.ticket.compare_exchange_weak(
+              t, t + 1, std::memory_order_acq_rel, std::memory_order_acquire))
         continue;
       (*item_.load(std::memory_order_relaxed))(
           static_cast<uint32_t>(t & Closed));
@@ -68,7 +67,8 @@ void EpochPool::run(uint32_t count, const std::function<void(uint32_t)> &item) {
   item_.store(&item, std::memory_order_relaxed);
   done_.store(0, std::memory_order_relaxed);
   for (unsigned w = 0; w < workers_; ++w) {
-    const uint32_t begin = static_cast<uint32_t>(uint64_t(count) * w / workers_);
+    const uint32_t begin =
+        static_cast<uint32_t>(uint64_t(count) * w / workers_);
     const uint32_t end =
         static_cast<uint32_t>(uint64_t(count) * (w + 1) / workers_);
     shares_[w].end.store(end, std::memory_order_seq_cst);

@@ -1,7 +1,8 @@
 // step() as an inline template (docs/timing.md "Speed"): the cycle-level model
-// executes one instruction per issue and inlines it into its issue path; Step.cpp's
-// step() is this too. The semantics are Semantics.def, shared with the fast
-// interpreter. ResolveSync: a sync op's body runs (the serial resolution).
+// executes one instruction per issue and inlines it into its issue path;
+// Step.cpp's step() is this too. The semantics are Semantics.def, shared with
+// the fast interpreter. ResolveSync: a sync op's body runs (the serial
+// resolution).
 #pragma once
 
 #include "trax/Format.h"
