@@ -24,6 +24,7 @@ constexpr uint64_t Never = NotYetKnown;
 constexpr unsigned RegisterSlots = sim::NumRegisterSlots;
 constexpr uint8_t NoUnit = 0xff;
 constexpr uint16_t NoFetchSlot = 0xffff;
+constexpr uint32_t NoFill = ~0u; // Tp::fillPc when no fill is bringing a word
 
 // What an issue used up for the rest of its cycle: a unit, a fetch slot (or
 // none).
@@ -74,6 +75,12 @@ struct Tp {
   uint32_t fetchBase =
       0; // this TP's instruction cache's first bank in Tm::fetchUsed
   uint32_t icacheBase = 0; // its first line slot in Tm::icacheLine
+  // The word an instruction-cache fill brings this TP and when: the fill hands
+  // the word to the TP as well as to the cache, so another TP evicting the line
+  // before this one issues cannot make it miss again (that livelocked TPs that
+  // share a small cache: each evicted the line the other waited for).
+  uint32_t fillPc = NoFill;
+  uint64_t fillReady = 0;
   uint64_t stallSince = 0;
   Stall stall = Stall::None;
   uint16_t stallDetail = 0; // producing op or unit
@@ -221,8 +228,9 @@ inline uint64_t nextFiled(const Tm &tm, uint64_t now) {
   return next;
 }
 
-// The timing model's tables that grow with the configuration, for the host-memory check
-// that runs before anything is allocated (docs/reliability.md "Resource limits").
+// The timing model's tables that grow with the configuration, for the
+// host-memory check that runs before anything is allocated (docs/reliability.md
+// "Resource limits").
 std::vector<sim::HostMemoryPart> timingTableParts(const sim::ChipConfig &chip,
                                                   const TimingConfig &c) {
   const uint64_t line = sizeof(CacheTags::Line);
@@ -230,14 +238,17 @@ std::vector<sim::HostMemoryPart> timingTableParts(const sim::ChipConfig &chip,
   std::vector<sim::HostMemoryPart> parts;
   if (c.l1.enabled)
     parts.push_back({"L1 tags (--tms " + std::to_string(chip.tms) + " x " +
-                         std::to_string(c.l1.lines()) + " lines of the configuration's L1)",
+                         std::to_string(c.l1.lines()) +
+                         " lines of the configuration's L1)",
                      chip.tms * uint64_t(c.l1.lines()) * line});
   if (c.l2.enabled)
-    parts.push_back({"L2 tags (--num-l2s " + std::to_string(chip.numL2s) + " x " +
-                         std::to_string(c.l2.lines()) + " lines of the configuration's L2)",
+    parts.push_back({"L2 tags (--num-l2s " + std::to_string(chip.numL2s) +
+                         " x " + std::to_string(c.l2.lines()) +
+                         " lines of the configuration's L2)",
                      chip.numL2s * uint64_t(c.l2.lines()) * line});
-  parts.push_back({"timing thread states (" + std::to_string(threads) + " threads)",
-                   threads * (sizeof(ThreadState) + sizeof(Tp) + sizeof(WaitFor) + 8)});
+  parts.push_back(
+      {"timing thread states (" + std::to_string(threads) + " threads)",
+       threads * (sizeof(ThreadState) + sizeof(Tp) + sizeof(WaitFor) + 8)});
   return parts;
 }
 
@@ -520,7 +531,8 @@ TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   // starts a fill of the line; the TP (and any other TP of the cache that
   // needs the line) waits for it.
   bool waitedForOtherFill = false;
-  if (icacheLines_) {
+  const bool fromFill = tp.fillPc == pc && tp.fillReady <= now;
+  if (icacheLines_ && !fromFill) {
     const uint32_t iline = pc >> config_.icache.log2LineWords;
     const size_t k = tp.icacheBase + (iline & (icacheLines_ - 1));
     if (tm.icacheLine[k] != iline + 1) {
@@ -535,6 +547,8 @@ TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
         ++s.icache.hitUnderMiss;
       tp.stall = Stall::IcacheMiss;
       tp.stallSince = now;
+      tp.fillPc = pc;
+      tp.fillReady = tm.icacheReady[k];
       wake = tm.icacheReady[k];
       return filled;
     }
@@ -559,8 +573,9 @@ TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   // Issue.
   if (icacheLines_) {
     ++s.icache.accesses;
-    if (before != Stall::IcacheMiss)
+    if (!fromFill)
       ++s.icache.hits;
+    tp.fillPc = NoFill;
   }
   if (fetch == 0)
     tm.fetchTouched[tm.fetchTouchedCount++] =

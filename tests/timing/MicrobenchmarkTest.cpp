@@ -344,6 +344,44 @@ TEST(Microbenchmark, InstructionCacheMisses) {
   EXPECT_EQ(run(p).stats().cycles, 9u);
 }
 
+TEST(Microbenchmark, InstructionCacheFillReachesItsTpDespiteEviction) {
+  // Two TPs on one instruction cache of a single 4-word line (ICACHE 1 1 2 4 2
+  // 10) that go different ways: a fill hands its word to the TP that waits for
+  // it even if another TP's miss has replaced the line since. (Before, TPs
+  // sharing a small cache evicted each other's lines for ever: a livelock.)
+  // c0: TP0 misses line 0 (ready c10), TP1 waits for the same fill. c10 both
+  // issue threadid, c11 beq (BLT 1). c12: TP0 wants word 8 (line 2): miss,
+  // ready c22; TP1 then wants word 2, but the line is line 2 now: miss, ready
+  // c22. c22: both get their words (TP0 halts, TP1 word 2), c23 word 3 hits,
+  // c24 word 4 (line 1) misses, issues (halt) in c34: 35 cycles, 4 misses.
+  // 8 fetches: hits are the 3 words no fill brought (TP0's beq, TP1's beq and
+  // word 3); TP1's wait in c0 is a hit under miss.
+  ProgramBuilder p;
+  auto tp0 = p.newLabel();
+  p.r(Op::THREADID, t(0), zero);      // word 0
+  p.branch(Op::BEQ, t(0), zero, tp0); // word 1
+  p.i(Op::ADDI, zero, zero, 0);       // word 2 (TP1)
+  p.i(Op::ADDI, zero, zero, 0);       // word 3
+  p.halt();                           // word 4
+  for (unsigned k = 5; k < 8; ++k)
+    p.i(Op::ADDI, zero, zero, 0);
+  p.bind(tp0);
+  p.halt();              // word 8 (TP0)
+  TimingOptions limited; // a livelock ends as a cycle-limit fault, not a hang
+  limited.maxCycles = 1000;
+  auto r =
+      run(p, chip(1, 2), config("ICACHE 1 1 2 4 2 10\nINTADD 1 2\nBLT 1 2"), 4,
+          4, limited);
+  ASSERT_FALSE(r.result.fault) << r.result.fault->message;
+  EXPECT_EQ(r.stats().cycles, 35u);
+  EXPECT_EQ(r.stats().total.issued, 8u);
+  EXPECT_EQ(r.stats().total.icache.misses, 4u);
+  EXPECT_EQ(r.stats().total.icache.accesses, 8u);
+  EXPECT_EQ(r.stats().total.icache.hits, 3u);
+  EXPECT_EQ(r.stats().total.icache.hitUnderMiss, 1u);
+  test::expectCyclesAccountedFor(r.stats());
+}
+
 TEST(Microbenchmark, L1HitL1MissL2HitAndDram) {
   // Default memory system: L1 latency 1, L2 latency 3, DRAM: controller 60,
   // tRCD 14, tCAS 14 cycles and a 5-cycle burst for a 64-byte line at 12.8
