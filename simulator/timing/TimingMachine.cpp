@@ -531,7 +531,7 @@ TimingMachine::Impl::attempt(Tm &tm, uint32_t p, uint64_t now) {
   // starts a fill of the line; the TP (and any other TP of the cache that
   // needs the line) waits for it.
   bool waitedForOtherFill = false;
-  const bool fromFill = tp.fillPc == pc && tp.fillReady <= now;
+  const bool fromFill = icacheLines_ && tp.fillPc == pc && tp.fillReady <= now;
   if (icacheLines_ && !fromFill) {
     const uint32_t iline = pc >> config_.icache.log2LineWords;
     const size_t k = tp.icacheBase + (iline & (icacheLines_ - 1));
