@@ -428,22 +428,26 @@ TEST(Microbenchmark, L1HitL1MissL2HitAndDram) {
   EXPECT_EQ(flat.stats().cycles, 205u + 14);
 }
 
+// Each thread loads global word (id << shift) in c2 (after threadid in c0 and
+// slli in c1) and uses it: the bank-conflict microbenchmarks choose the shift.
+ProgramBuilder loadAtThreadStride(unsigned shift) {
+  ProgramBuilder p;
+  p.r(Op::THREADID, t(0), zero);    // c0
+  p.i(Op::SLLI, t(0), t(0), shift); // c1
+  p.i(Op::LDG, t(1), t(0), 0);      // c2
+  p.i(Op::ADDI, t(2), t(1), 0);
+  p.halt();
+  return p;
+}
+
 TEST(Microbenchmark, L1BankConflict) {
   // Two TPs load in the same cycle (c2). Lines 0 and 4 share L1 bank 0 of 4:
   // TP1 waits one cycle. Flat memory: TP0's data come in 3 (L2) + 3 + 100 =
   // 106, TP1's in 107; TP1's addi in 107 and halt in 108: 109 cycles. Lines 0
   // and 1 (banks 0 and 1) do not conflict: both in 106, halts in 107: 108
   // cycles.
-  auto program = [](unsigned shift) {
-    ProgramBuilder p;
-    p.r(Op::THREADID, t(0), zero); // c0
-    p.i(Op::SLLI, t(0), t(0),
-        shift); // c1: word 64 * id (line 4 * id) or 16 * id (line id)
-    p.i(Op::LDG, t(1), t(0), 0); // c2
-    p.i(Op::ADDI, t(2), t(1), 0);
-    p.halt();
-    return p;
-  };
+  // Shift 6: word 64 * id (line 4 * id); shift 4: word 16 * id (line id).
+  const auto program = loadAtThreadStride;
   const TimingConfig c = config("INTADD 1 4\nBITWISE 1 4\nBLT 1 4\nDRAM flat");
   auto conflict = run(program(6), chip(1, 2), c);
   ASSERT_FALSE(conflict.result.fault) << conflict.result.fault->message;
@@ -462,15 +466,8 @@ TEST(Microbenchmark, L2BankConflict) {
   // 3, TM1 in 4 (a conflict). Flat memory: the misses go on after the L2
   // latency, data in 3 + 3 + 100 = 106 and 107; TM1's addi in 107, halt in
   // 108: 109 cycles. Lines 0 and 1 (banks 0 and 1): both in 106, 108 cycles.
-  auto program = [](unsigned shift) {
-    ProgramBuilder p;
-    p.r(Op::THREADID, t(0), zero);    // c0
-    p.i(Op::SLLI, t(0), t(0), shift); // c1: word 128 * id or 16 * id
-    p.i(Op::LDG, t(1), t(0), 0);      // c2
-    p.i(Op::ADDI, t(2), t(1), 0);
-    p.halt();
-    return p;
-  };
+  // Shift 7: word 128 * id (line 8 * id); shift 4: word 16 * id.
+  const auto program = loadAtThreadStride;
   const TimingConfig c = config("DRAM flat");
   auto conflict = run(program(7), chip(2, 1), c);
   ASSERT_FALSE(conflict.result.fault) << conflict.result.fault->message;
