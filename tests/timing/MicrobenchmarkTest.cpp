@@ -447,15 +447,14 @@ TEST(Microbenchmark, L1BankConflict) {
   // and 1 (banks 0 and 1) do not conflict: both in 106, halts in 107: 108
   // cycles.
   // Shift 6: word 64 * id (line 4 * id); shift 4: word 16 * id (line id).
-  const auto program = loadAtThreadStride;
   const TimingConfig c = config("INTADD 1 4\nBITWISE 1 4\nBLT 1 4\nDRAM flat");
-  auto conflict = run(program(6), chip(1, 2), c);
+  auto conflict = run(loadAtThreadStride(6), chip(1, 2), c);
   ASSERT_FALSE(conflict.result.fault) << conflict.result.fault->message;
   EXPECT_EQ(conflict.stats().cycles, 109u);
   EXPECT_EQ(conflict.stats().total.l1.bankConflicts, 1u);
   EXPECT_EQ(conflict.stats().total.bankConflictStalls, 1u);
   test::expectCyclesAccountedFor(conflict.stats());
-  auto apart = run(program(4), chip(1, 2), c);
+  auto apart = run(loadAtThreadStride(4), chip(1, 2), c);
   EXPECT_EQ(apart.stats().cycles, 108u);
   EXPECT_EQ(apart.stats().total.l1.bankConflicts, 0u);
 }
@@ -467,24 +466,25 @@ TEST(Microbenchmark, L2BankConflict) {
   // latency, data in 3 + 3 + 100 = 106 and 107; TM1's addi in 107, halt in
   // 108: 109 cycles. Lines 0 and 1 (banks 0 and 1): both in 106, 108 cycles.
   // Shift 7: word 128 * id (line 8 * id); shift 4: word 16 * id.
-  const auto program = loadAtThreadStride;
   const TimingConfig c = config("DRAM flat");
-  auto conflict = run(program(7), chip(2, 1), c);
+  auto conflict = run(loadAtThreadStride(7), chip(2, 1), c);
   ASSERT_FALSE(conflict.result.fault) << conflict.result.fault->message;
   EXPECT_EQ(conflict.stats().cycles, 109u);
   EXPECT_EQ(conflict.stats().l2[0].bankConflicts, 1u);
   EXPECT_EQ(conflict.stats().total.l1.bankConflicts, 0u); // separate L1s
-  auto apart = run(program(4), chip(2, 1), c);
+  auto apart = run(loadAtThreadStride(4), chip(2, 1), c);
   EXPECT_EQ(apart.stats().cycles, 108u);
   EXPECT_EQ(apart.stats().l2[0].bankConflicts, 0u);
   // With 16 L2 banks lines 0 and 8 no longer conflict; lines 0 and 4 do not
   // with the default 8 banks, and do with 4.
-  EXPECT_EQ(run(program(7), chip(2, 1), config("DRAM flat\nL2 3 131072 16 4"))
+  EXPECT_EQ(run(loadAtThreadStride(7), chip(2, 1),
+                config("DRAM flat\nL2 3 131072 16 4"))
                 .stats()
                 .cycles,
             108u);
-  EXPECT_EQ(run(program(6), chip(2, 1), c).stats().cycles, 108u);
-  EXPECT_EQ(run(program(6), chip(2, 1), config("DRAM flat\nL2 3 131072 4 4"))
+  EXPECT_EQ(run(loadAtThreadStride(6), chip(2, 1), c).stats().cycles, 108u);
+  EXPECT_EQ(run(loadAtThreadStride(6), chip(2, 1),
+                config("DRAM flat\nL2 3 131072 4 4"))
                 .stats()
                 .cycles,
             109u);
