@@ -60,6 +60,7 @@ add_library(TRaX SHARED
   TRaXISelDAGToDAG.cpp
   TRaXISelLowering.cpp
   TRaXRegisterInfo.cpp
+  TRaXSplitAroundLoops.cpp
   TRaXSubtarget.cpp
   TRaXTargetMachine.cpp
   TRaXRegistration.cpp

@@ -13,6 +13,8 @@ class MCInst;
 class TRaXTargetMachine;
 
 FunctionPass *createTRaXISelDag(TRaXTargetMachine &TM, CodeGenOptLevel OptLevel);
+/// Spills values live through register-starved loops around them (before RA).
+FunctionPass *createTRaXSplitAroundLoopsPass();
 
 /// Address spaces (docs/isa.md "Memory").
 namespace TRaXAS {

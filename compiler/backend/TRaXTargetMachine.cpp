@@ -91,6 +91,13 @@ public:
     return false;
   }
 
+  // Values of outer loops out of register-starved inner loops, before the
+  // allocator (TRaXSplitAroundLoops.cpp).
+  void addPreRegAlloc() override {
+    if (getOptLevel() != CodeGenOptLevel::None)
+      addPass(createTRaXSplitAroundLoopsPass());
+  }
+
   // Conditional branches reach +-8K instructions: farther ones become an inverted
   // branch over a jal (+-512K), farther jumps lui/addi/jalr.
   void addPreEmitPass() override { addPass(&BranchRelaxationPassID); }
