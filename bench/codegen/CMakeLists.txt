@@ -1,7 +1,8 @@
 # bench-codegen: static instruction counts and spills per function, TRaX against llc-19's
-# riscv32 (rv32imf) on the same IR (bench/codegen/compare.py; run: ninja bench-codegen).
-# --check makes it fail when TRaX +fma needs more instructions than rv32imf for a kernel
-# or spills inside a loop.
+# riscv32 (rv32imf) on the same IR (bench/codegen/compare.py; run: ninja bench-codegen),
+# then the spill code in the samples' loops (loop_spills.py). --check makes them fail when
+# TRaX needs more instructions than rv32imf for a kernel or spills inside a kernel's loop,
+# or when a loop holding a sample's ray tests spills or reloads; the last is also a ctest.
 if(NOT TARGET trax-llc)
   return()
 endif()
@@ -9,6 +10,14 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_custom_target(bench-codegen
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/compare.py
           --build ${CMAKE_BINARY_DIR} --check
-  DEPENDS trax-llc
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/loop_spills.py
+          --build ${CMAKE_BINARY_DIR} --check
+  DEPENDS trax-llc trax-cc
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   USES_TERMINAL)
+
+if(TARGET trax-cc)
+  add_test(NAME codegen-sample-loop-spills
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/loop_spills.py
+                   --build ${CMAKE_BINARY_DIR} --check)
+endif()
