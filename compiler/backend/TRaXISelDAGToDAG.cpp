@@ -34,6 +34,9 @@ public:
   bool selectAddrLocal(SDValue Addr, SDValue &Base, SDValue &Offset);
   bool selectAddrGlobalMem(SDValue Addr, SDValue &Base, SDValue &Offset);
   bool selectAddrGlobalReg(SDValue Addr, SDValue &Reg);
+  /// A register shift amount: sll/srl/sra read only its low 5 bits (docs/isa.md),
+  /// so a mask or a multiple of 32 added to it can go.
+  bool selectShiftAmount(SDValue Amount, SDValue &Reg);
 
 private:
   SDNode *materialize(const SDLoc &DL, MVT VT, int64_t Value);
@@ -275,6 +278,47 @@ bool TRaXDAGToDAGISel::selectAddrGlobalMem(SDValue Addr, SDValue &Base,
 
 bool TRaXDAGToDAGISel::selectAddrGlobalReg(SDValue Addr, SDValue &Reg) {
   Reg = wordOf(Addr);
+  return true;
+}
+
+bool TRaXDAGToDAGISel::selectShiftAmount(SDValue Amount, SDValue &Reg) {
+  // A constant amount is slli/srli/srai's (PatRI).
+  if (auto *C = dyn_cast<ConstantSDNode>(Amount))
+    if (isUInt<5>(C->getZExtValue()))
+      return false;
+  Reg = Amount;
+  // (and x, m) with m's low 5 bits all set: x.
+  if (Amount.getOpcode() == ISD::AND && isa<ConstantSDNode>(Amount.getOperand(1)) &&
+      (Amount.getConstantOperandVal(1) & 31) == 31) {
+    Reg = Amount.getOperand(0);
+    return true;
+  }
+  // x + 32k: x.
+  if (Amount.getOpcode() == ISD::ADD && isa<ConstantSDNode>(Amount.getOperand(1)) &&
+      (Amount.getConstantOperandVal(1) & 31) == 0) {
+    Reg = Amount.getOperand(0);
+    return true;
+  }
+  if (Amount.getOpcode() == ISD::SUB && isa<ConstantSDNode>(Amount.getOperand(0))) {
+    uint64_t C = Amount.getConstantOperandVal(0) & 31;
+    SDLoc DL(Amount);
+    SDValue X = Amount.getOperand(1);
+    // 32k - x: -x.
+    if (C == 0) {
+      Reg = SDValue(CurDAG->getMachineNode(TRaX::SUB, DL, MVT::i32,
+                                           zeroReg(MVT::i32), X),
+                    0);
+      return true;
+    }
+    // 32k - 1 - x: ~x.
+    if (C == 31) {
+      Reg = SDValue(CurDAG->getMachineNode(
+                        TRaX::XORI, DL, MVT::i32, X,
+                        CurDAG->getTargetConstant(-1, DL, MVT::i32)),
+                    0);
+      return true;
+    }
+  }
   return true;
 }
 

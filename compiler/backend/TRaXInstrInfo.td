@@ -192,9 +192,15 @@ def : PatRR<sub, SUB>;
 def : PatRR<and, AND>;
 def : PatRR<or, OR>;
 def : PatRR<xor, XOR>;
-def : PatRR<shl, SLL>;
-def : PatRR<srl, SRL>;
-def : PatRR<sra, SRA>;
+// Register shifts read the low 5 bits of the amount: masks and multiples of 32 on it
+// are dropped (TRaXDAGToDAGISel::selectShiftAmount).
+def ShiftAmount : ComplexPattern<i32, 1, "selectShiftAmount", [], []>;
+class ShiftOp<SDPatternOperator op>
+    : PatFrag<(ops node:$value, node:$amount),
+              (op node:$value, (i32 (ShiftAmount node:$amount)))>;
+def : PatRR<ShiftOp<shl>, SLL>;
+def : PatRR<ShiftOp<srl>, SRL>;
+def : PatRR<ShiftOp<sra>, SRA>;
 def : PatRR<mul, MUL>;
 def : PatRR<mulhs, MULH>;
 def : PatRR<mulhu, MULHU>;
