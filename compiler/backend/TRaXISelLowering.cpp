@@ -303,6 +303,27 @@ SDValue TRaXTargetLowering::lowerSELECT(SDValue Op, SelectionDAG &DAG) const {
   SDValue TrueV = Op.getOperand(1), FalseV = Op.getOperand(2);
   EVT VT = Op.getValueType();
 
+  // A condition already in a register (0 or 1) choosing between a value and 0 or
+  // -1: mask arithmetic, no branch (0 - c is all ones when c is 1). One or two
+  // instructions, shared with other selects on the same condition, where the
+  // diamond needs a branch and a copy per arm; an integer compare is left to the
+  // diamond, whose branch tests it directly.
+  if (VT == MVT::i32 && !(Cond.getOpcode() == ISD::SETCC &&
+                          Cond.getOperand(0).getValueType() == MVT::i32)) {
+    SDValue Zero = DAG.getConstant(0, DL, MVT::i32);
+    SDValue AllOnes = DAG.getAllOnesConstant(DL, MVT::i32);
+    auto IfSet = [&] { return DAG.getNode(ISD::SUB, DL, VT, Zero, Cond); };
+    auto IfClear = [&] { return DAG.getNode(ISD::ADD, DL, VT, Cond, AllOnes); };
+    if (isNullConstant(FalseV)) // c ? x : 0
+      return DAG.getNode(ISD::AND, DL, VT, IfSet(), TrueV);
+    if (isNullConstant(TrueV)) // c ? 0 : y
+      return DAG.getNode(ISD::AND, DL, VT, IfClear(), FalseV);
+    if (isAllOnesConstant(TrueV)) // c ? -1 : y
+      return DAG.getNode(ISD::OR, DL, VT, IfSet(), FalseV);
+    if (isAllOnesConstant(FalseV)) // c ? x : -1
+      return DAG.getNode(ISD::OR, DL, VT, IfClear(), TrueV);
+  }
+
   // Fold an integer compare into the branch of the diamond.
   if (Cond.getOpcode() == ISD::SETCC &&
       Cond.getOperand(0).getValueType() == MVT::i32) {
@@ -365,9 +386,11 @@ TRaXTargetLowering::EmitInstrWithCustomInserter(MachineInstr &MI,
   MachineFunction *F = BB->getParent();
   MachineFunction::iterator It = ++BB->getIterator();
 
-  // Selects that follow on the same condition (a swap, a min/max pair) share one
-  // diamond: one branch and one PHI each. A select that uses the result of an earlier
-  // one in the group ends it (its PHI would need the other's incoming values).
+  // Selects that follow on the same condition (a swap, a min/max pair, the two
+  // halves of a 64-bit select) share one diamond: one branch and one PHI each. A
+  // select that uses the result of an earlier one in the group ends it (its PHI
+  // would need the other's incoming values). Instructions between them that do not
+  // read the group's results and touch no memory stay before the branch.
   auto SameCondition = [&](const MachineInstr &Other) {
     return Other.getOpcode() == TRaX::Select_GPR &&
            Other.getOperand(1).getReg() == MI.getOperand(1).getReg() &&
@@ -380,14 +403,27 @@ TRaXTargetLowering::EmitInstrWithCustomInserter(MachineInstr &MI,
   // Debug values between the group's selects move after its PHIs.
   SmallVector<MachineInstr *, 4> DebugBetween;
   MachineBasicBlock::iterator Next = std::next(MachineBasicBlock::iterator(MI));
+  auto ReadsGroup = [&](const MachineInstr &Other) {
+    return llvm::any_of(Other.uses(), [&](const MachineOperand &MO) {
+      return MO.isReg() && GroupDefs.count(MO.getReg());
+    });
+  };
   for (MachineBasicBlock::iterator Scan = Next; Scan != BB->end(); ++Scan) {
     if (Scan->isDebugInstr())
       continue;
-    if (!SameCondition(*Scan) || GroupDefs.count(Scan->getOperand(4).getReg()) ||
+    if (!SameCondition(*Scan)) {
+      if (Scan->mayLoadOrStore() || Scan->hasUnmodeledSideEffects() ||
+          Scan->isCall() || Scan->isTerminator() || Scan->usesCustomInsertionHook() ||
+          Scan->isPHI() || ReadsGroup(*Scan))
+        break;
+      continue; // computed before the branch, as before
+    }
+    if (GroupDefs.count(Scan->getOperand(4).getReg()) ||
         GroupDefs.count(Scan->getOperand(5).getReg()))
       break;
     for (MachineBasicBlock::iterator D = Next; D != Scan; ++D)
-      DebugBetween.push_back(&*D);
+      if (D->isDebugInstr())
+        DebugBetween.push_back(&*D);
     Group.push_back(&*Scan);
     GroupDefs.insert(Scan->getOperand(0).getReg());
     Next = std::next(Scan);

@@ -10,10 +10,8 @@ define i32 @count_below(float %x, i32 %n, float %limit) {
 ; CHECK-LABEL: count_below:
 ; CHECK-NEXT: # %bb.0:
 ; CHECK-NEXT: flt t0, t0, t1
-; CHECK-NEXT: bne t0, zero, .LBB0_2
-; CHECK-NEXT: # %bb.1:
-; CHECK-NEXT: addi a0, zero, 0
-; CHECK-NEXT: .LBB0_2:
+; CHECK-NEXT: sub t0, zero, t0
+; CHECK-NEXT: and a0, t0, a0
 ; CHECK-NEXT: jalr zero, ra, 0
   %c = fcmp olt float %x, %limit
   %r = select i1 %c, i32 %n, i32 0
