@@ -52,6 +52,24 @@ uint64_t TRaXFrameLowering::frameSize(const MachineFunction &MF) const {
   return alignTo(Size, getStackAlign());
 }
 
+// Shrink-wrapping moves the prologue and epilogue off the paths that need no frame
+// (a 64-bit division's fast path leaves without saving ra). Not with debug
+// information, whose call-frame information describes one prologue at entry and an
+// epilogue just before each return; not for a frame whose offsets need a scratch
+// register or the scavenger's emergency slot (the frame must exist to spill it);
+// not for code large enough that a far jump may borrow s27 through its frame slot.
+bool TRaXFrameLowering::enableShrinkWrapping(const MachineFunction &MF) const {
+  if (MF.getFunction().getSubprogram() ||
+      !isInt<13>(MF.getFrameInfo().estimateStackSize(MF)))
+    return false;
+  const TRaXInstrInfo &TII = *STI.getInstrInfo();
+  uint64_t CodeSize = 0;
+  for (const MachineBasicBlock &MBB : MF)
+    for (const MachineInstr &MI : MBB)
+      CodeSize += TII.getInstSizeInBytes(MI);
+  return CodeSize < (uint64_t(1) << 19); // well below the 1 MiB of the s27 slot
+}
+
 void TRaXFrameLowering::emitPrologue(MachineFunction &MF,
                                      MachineBasicBlock &MBB) const {
   MachineFrameInfo &MFI = MF.getFrameInfo();

@@ -36,6 +36,7 @@ public:
       const MachineFunction &MF) const override;
   void processFunctionBeforeFrameFinalized(MachineFunction &MF,
                                            RegScavenger *RS) const override;
+  bool enableShrinkWrapping(const MachineFunction &MF) const override;
 
 private:
   uint64_t frameSize(const MachineFunction &MF) const;

@@ -9,14 +9,14 @@ declare void @g()
 define void @beq(i32 %a, i32 %b) {
 ; CHECK-LABEL: beq:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: addi sp, sp, -16
-; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: bne a0, a1, .LBB0_2
 ; CHECK-NEXT: # %bb.1: # %t
+; CHECK-NEXT: addi sp, sp, -16
+; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: jal ra, f
-; CHECK-NEXT: .LBB0_2: # %e
 ; CHECK-NEXT: lw ra, 12(sp) # 4-byte Folded Reload
 ; CHECK-NEXT: addi sp, sp, 16
+; CHECK-NEXT: .LBB0_2: # %e
 ; CHECK-NEXT: jalr zero, ra, 0
   %c = icmp eq i32 %a, %b
   br i1 %c, label %t, label %e
@@ -29,14 +29,14 @@ e:
 define void @sgt_swapped(i32 %a, i32 %b) {
 ; CHECK-LABEL: sgt_swapped:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: addi sp, sp, -16
-; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: bge a1, a0, .LBB1_2
 ; CHECK-NEXT: # %bb.1: # %t
+; CHECK-NEXT: addi sp, sp, -16
+; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: jal ra, f
-; CHECK-NEXT: .LBB1_2: # %e
 ; CHECK-NEXT: lw ra, 12(sp) # 4-byte Folded Reload
 ; CHECK-NEXT: addi sp, sp, 16
+; CHECK-NEXT: .LBB1_2: # %e
 ; CHECK-NEXT: jalr zero, ra, 0
   %c = icmp sgt i32 %a, %b
   br i1 %c, label %t, label %e
@@ -49,14 +49,14 @@ e:
 define void @ule_swapped(i32 %a, i32 %b) {
 ; CHECK-LABEL: ule_swapped:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: addi sp, sp, -16
-; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: bltu a1, a0, .LBB2_2
 ; CHECK-NEXT: # %bb.1: # %t
+; CHECK-NEXT: addi sp, sp, -16
+; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: jal ra, f
-; CHECK-NEXT: .LBB2_2: # %e
 ; CHECK-NEXT: lw ra, 12(sp) # 4-byte Folded Reload
 ; CHECK-NEXT: addi sp, sp, 16
+; CHECK-NEXT: .LBB2_2: # %e
 ; CHECK-NEXT: jalr zero, ra, 0
   %c = icmp ule i32 %a, %b
   br i1 %c, label %t, label %e
@@ -95,15 +95,15 @@ e:
 define void @fbranch(float %a, float %b) {
 ; CHECK-LABEL: fbranch:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: addi sp, sp, -16
 ; CHECK-NEXT: flt t0, t0, t1
-; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: beq t0, zero, .LBB4_2
 ; CHECK-NEXT: # %bb.1: # %t
+; CHECK-NEXT: addi sp, sp, -16
+; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: jal ra, f
-; CHECK-NEXT: .LBB4_2: # %e
 ; CHECK-NEXT: lw ra, 12(sp) # 4-byte Folded Reload
 ; CHECK-NEXT: addi sp, sp, 16
+; CHECK-NEXT: .LBB4_2: # %e
 ; CHECK-NEXT: jalr zero, ra, 0
   %c = fcmp olt float %a, %b
   br i1 %c, label %t, label %e

@@ -81,14 +81,14 @@ define i32 @global_register_plain(ptr addrspace(2) %r) {
 define void @branch_not_negative(i32 %x) {
 ; CHECK-LABEL: branch_not_negative:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: addi sp, sp, -16
-; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: blt a0, zero, .LBB4_2
 ; CHECK-NEXT: # %bb.1: # %t
+; CHECK-NEXT: addi sp, sp, -16
+; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: jal ra, f
-; CHECK-NEXT: .LBB4_2: # %e
 ; CHECK-NEXT: lw ra, 12(sp) # 4-byte Folded Reload
 ; CHECK-NEXT: addi sp, sp, 16
+; CHECK-NEXT: .LBB4_2: # %e
 ; CHECK-NEXT: jalr zero, ra, 0
   %c = icmp sgt i32 %x, -1
   br i1 %c, label %t, label %e
@@ -101,12 +101,13 @@ e:
 define void @branch_not_positive(i32 %x) {
 ; CHECK-LABEL: branch_not_positive:
 ; CHECK-NEXT: # %bb.0:
+; CHECK-NEXT: bge zero, a0, .LBB5_2
+; CHECK-NEXT: # %bb.1: # %e
+; CHECK-NEXT: jalr zero, ra, 0
+; CHECK-NEXT: .LBB5_2: # %t
 ; CHECK-NEXT: addi sp, sp, -16
 ; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
-; CHECK-NEXT: blt zero, a0, .LBB5_2
-; CHECK-NEXT: # %bb.1: # %t
 ; CHECK-NEXT: jal ra, f
-; CHECK-NEXT: .LBB5_2: # %e
 ; CHECK-NEXT: lw ra, 12(sp) # 4-byte Folded Reload
 ; CHECK-NEXT: addi sp, sp, 16
 ; CHECK-NEXT: jalr zero, ra, 0
@@ -121,17 +122,17 @@ e:
 define void @branch_unordered_ge(ptr %p) {
 ; CHECK-LABEL: branch_unordered_ge:
 ; CHECK-NEXT: # %bb.0:
-; CHECK-NEXT: addi sp, sp, -16
 ; CHECK-NEXT: lw t0, 0(a0)
 ; CHECK-NEXT: lw t1, 4(a0)
-; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: flt t0, t0, t1
 ; CHECK-NEXT: bne t0, zero, .LBB6_2
 ; CHECK-NEXT: # %bb.1: # %t
+; CHECK-NEXT: addi sp, sp, -16
+; CHECK-NEXT: sw ra, 12(sp) # 4-byte Folded Spill
 ; CHECK-NEXT: jal ra, f
-; CHECK-NEXT: .LBB6_2: # %e
 ; CHECK-NEXT: lw ra, 12(sp) # 4-byte Folded Reload
 ; CHECK-NEXT: addi sp, sp, 16
+; CHECK-NEXT: .LBB6_2: # %e
 ; CHECK-NEXT: jalr zero, ra, 0
   %a = load float, ptr %p
   %q = getelementptr float, ptr %p, i32 1
