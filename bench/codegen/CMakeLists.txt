@@ -1,14 +1,18 @@
 # bench-codegen: static instruction counts and spills per function, TRaX against llc-19's
 # riscv32 (rv32imf) on the same IR (bench/codegen/compare.py; run: ninja bench-codegen),
-# then the spill code in the samples' loops (loop_spills.py). --check makes them fail when
-# TRaX needs more instructions than rv32imf for a kernel or spills inside a kernel's loop,
-# or when a loop holding a sample's ray tests spills or reloads; the last is also a ctest.
+# then the samples' own IR against rv32imf (samples_rv32.py) and the spill code in the
+# samples' loops (loop_spills.py). --check makes them fail when TRaX needs more
+# instructions than rv32imf for a kernel or a function of a sample, spills inside a
+# kernel's loop, or spills or reloads in a loop holding a sample's ray tests; the sample
+# checks are also ctests.
 if(NOT TARGET trax-llc)
   return()
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_custom_target(bench-codegen
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/compare.py
+          --build ${CMAKE_BINARY_DIR} --check
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/samples_rv32.py
           --build ${CMAKE_BINARY_DIR} --check
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/loop_spills.py
           --build ${CMAKE_BINARY_DIR} --check
@@ -19,5 +23,8 @@ add_custom_target(bench-codegen
 if(TARGET trax-cc)
   add_test(NAME codegen-sample-loop-spills
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/loop_spills.py
+                   --build ${CMAKE_BINARY_DIR} --check)
+  add_test(NAME codegen-samples-vs-rv32
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/samples_rv32.py
                    --build ${CMAKE_BINARY_DIR} --check)
 endif()
