@@ -10,8 +10,10 @@ For each `RUN: <command> | FileCheck %s [--check-prefix=P]` line of a test, the 
 PATH) and the old check lines of that prefix are replaced:
 
 - `.ll` tests (llc output): per function, `; P-LABEL: name:` after its `define` line, then
-  `; P-NEXT:` for each instruction, label and `# %bb.N:` line of its body (directives such as
-  `.p2align`/`.cfi_*` are left out; the line after an omitted one is a plain `P:`).
+  `; P-NEXT:` for each instruction, data word, label and `# %bb.N:` line of its body
+  (directives such as `.p2align`/`.cfi_*` are left out; the line after an omitted one is a
+  plain `P:`). A prefix whose output is not assembly (trax-objdump, trax-sim) keeps its
+  hand-written checks.
 - `.s` tests (assembler output with `-show-encoding`): one `# P: <instruction> # encoding: ...`
   under each source instruction when the counts match, else one block at the end of the file.
 - anything else: the whole output as `P:` / `P-NEXT:` lines at the end of the file (a plain
@@ -121,7 +123,9 @@ def function_bodies(output):
         if re.match(r"^\.Lfunc_end\d+:", stripped) or stripped.startswith(".size"):
             name = None
             continue
+        # Data in a function's body is code (llvm.trap's all-zero word: `.long 0`).
         keep = (re.match(r"^\.L[\w$.]+:", stripped) or re.match(r"^#\s*%bb\.\d+:", stripped)
+                or re.match(r"^\.(long|word|half|short|byte)\s", stripped)
                 or (stripped and not stripped.startswith(".") and not stripped.startswith("#")))
         if keep:
             body.append((stripped, dropped))
@@ -203,6 +207,12 @@ def update_test(test, build):
             output = run_tool(substitute(command, test, build, scratch), build)
             # Scratch file names differ from run to run (and from lit's %t).
             output = [l.replace(scratch, SCRATCH).replace(test, SCRATCH) for l in output]
+            if test.endswith(".ll") and not function_bodies(output):
+                # Not llc's assembly (an objdump or a simulator run of the test): its
+                # hand-written checks stay.
+                print("update-checks: %s: %s: not assembly output, checks left as they are"
+                      % (test, prefixes[0]), file=sys.stderr)
+                continue
             lines = [l for l in lines if not is_check_line(l, prefixes, cp)]
             if test.endswith(".ll"):
                 lines = update_ll(lines, output, prefixes[0])
