@@ -21,18 +21,11 @@ alone).
 import argparse
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SAMPLES = ["mandelbrot", "spheres", "spheres-many", "cornell", "pathtracer"]
-
-
-def run(cmd):
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"loop_spills.py: {' '.join(cmd)} failed:\n{r.stderr}")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sample_ir import ROOT, SAMPLES, program_ir, run  # noqa: E402
 
 
 def loop_remarks(path):
@@ -76,11 +69,10 @@ def main():
         for name in args.samples or SAMPLES:
             ir = os.path.join(tmp, name + ".ll")
             remarks = os.path.join(tmp, name + ".yaml")
-            run([f"{bindir}/trax-cc", "-O2", "-g", "-emit-llvm",
-                 os.path.join(ROOT, "samples", name, name + ".cpp"), "-o", ir])
+            program_ir(bindir, name, ir, "loop_spills.py", debug=True)
             run([f"{bindir}/trax-llc", "-O2", ir, "-o", os.devnull,
                  "-pass-remarks-output=" + remarks, "-pass-remarks-filter=regalloc"]
-                + args.llc_arg)
+                + args.llc_arg, "loop_spills.py")
             loops = [l for l in loop_remarks(remarks) if l[0] != "?"]
             for (file, line, func, spills, reloads, copies), check in zip(loops,
                                                                       checked(loops)):

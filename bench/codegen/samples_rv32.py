@@ -17,21 +17,12 @@ TRaX needs more instructions than rv32imf for a function.
 import argparse
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from compare import LLVM_BIN, count_asm  # noqa: E402
-
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SAMPLES = ["mandelbrot", "spheres", "spheres-many", "cornell", "pathtracer"]
-
-
-def run(cmd):
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"samples_rv32.py: {' '.join(cmd)} failed:\n{r.stderr}")
+from sample_ir import ROOT, SAMPLES, program_ir, run  # noqa: E402
 
 
 def main():
@@ -49,15 +40,16 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for name in args.samples or SAMPLES:
             base = os.path.join(tmp, name)
-            run([f"{bindir}/trax-cc", "-O2", "-emit-llvm",
-                 os.path.join(ROOT, "samples", name, name + ".cpp"), "-o", base + ".ll"])
+            program_ir(bindir, name, base + ".ll", "samples_rv32.py")
             ir = open(base + ".ll").read()
             open(base + ".rv.ll", "w").write(
                 re.sub(r'^target triple = ".*"$', 'target triple = "riscv32-unknown-elf"',
                        ir, flags=re.M))
             run([f"{LLVM_BIN}/llc", "-mtriple=riscv32", "-mattr=+m,+f", "-O2",
-                 "--fp-contract=off", base + ".rv.ll", "-o", base + ".rv.s"])
-            run([f"{bindir}/trax-llc", "-O2", base + ".ll", "-o", base + ".s"])
+                 "--fp-contract=off", base + ".rv.ll", "-o", base + ".rv.s"],
+                "samples_rv32.py")
+            run([f"{bindir}/trax-llc", "-O2", base + ".ll", "-o", base + ".s"],
+                "samples_rv32.py")
             rv, tx = count_asm(base + ".rv.s"), count_asm(base + ".s")
             for func in sorted(set(rv) & set(tx)):
                 r, t = rv[func]["insns"], tx[func]["insns"]

@@ -198,13 +198,16 @@ unsigned TRaXSplitAroundLoops::maxPressure(const MachineBasicBlock &MBB) const {
   for (const MachineInstr &MI : llvm::reverse(MBB)) {
     if (MI.isDebugInstr())
       continue;
+    // Its results are live together with what lives past it, then die above it.
+    SmallVector<unsigned, 2> Defs;
     for (const MachineOperand &MO : MI.operands())
       if (MO.isReg() && MO.isDef() && MO.getReg().isVirtual())
-        Live.set(MO.getReg().virtRegIndex());
+        Defs.push_back(MO.getReg().virtRegIndex());
+    for (unsigned D : Defs)
+      Live.set(D);
     Max = std::max(Max, unsigned(Live.count()));
-    for (const MachineOperand &MO : MI.operands())
-      if (MO.isReg() && MO.isDef() && MO.getReg().isVirtual())
-        Live.reset(MO.getReg().virtRegIndex());
+    for (unsigned D : Defs)
+      Live.reset(D);
     if (MI.isPHI())
       continue;
     for (const MachineOperand &MO : MI.operands())
