@@ -408,13 +408,20 @@ TRaXTargetLowering::EmitInstrWithCustomInserter(MachineInstr &MI,
       return MO.isReg() && GroupDefs.count(MO.getReg());
     });
   };
+  // A physical register set before the branch would be live across the diamond
+  // (an argument copy before a call that lands after it).
+  auto DefinesPhysical = [](const MachineInstr &Other) {
+    return llvm::any_of(Other.operands(), [](const MachineOperand &MO) {
+      return MO.isReg() && MO.isDef() && MO.getReg().isPhysical();
+    });
+  };
   for (MachineBasicBlock::iterator Scan = Next; Scan != BB->end(); ++Scan) {
     if (Scan->isDebugInstr())
       continue;
     if (!SameCondition(*Scan)) {
       if (Scan->mayLoadOrStore() || Scan->hasUnmodeledSideEffects() ||
           Scan->isCall() || Scan->isTerminator() || Scan->usesCustomInsertionHook() ||
-          Scan->isPHI() || ReadsGroup(*Scan))
+          Scan->isPHI() || ReadsGroup(*Scan) || DefinesPhysical(*Scan))
         break;
       continue; // computed before the branch, as before
     }
