@@ -7,9 +7,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 SAMPLES = ["mandelbrot", "spheres", "spheres-many", "cornell", "pathtracer"]
 
 
-def run(cmd, script):
+def run(cmd, script, cwd=None):
     """Runs a tool; on failure the calling script stops with its command and stderr."""
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd)
     if r.returncode != 0:
         sys.exit(f"{script}: {' '.join(cmd)} failed:\n{r.stderr}")
     return r.stdout

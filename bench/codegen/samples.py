@@ -17,24 +17,20 @@ differ slightly (trax-cc's own code generation and the -g prologue CFI).
 """
 import argparse
 import collections
+import functools
 import json
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SAMPLES = ["mandelbrot", "spheres", "spheres-many", "cornell", "pathtracer"]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sample_ir  # noqa: E402
+from sample_ir import ROOT, SAMPLES  # noqa: E402
+
 TEXT_BASE = 0x1000  # docs/isa.md: trax-ld places .text here
 CHIP = ["--tms", "2", "--tps", "4"]
-
-
-def run(cmd, cwd=None):
-    r = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd)
-    if r.returncode != 0:
-        sys.exit(f"samples.py: {' '.join(cmd)} failed:\n{r.stderr}")
-    return r.stdout
+run = functools.partial(sample_ir.run, script="samples.py")
 
 
 def sample_args(name):
@@ -63,11 +59,10 @@ def asm_instructions(path):
 
 def profile_sample(name, build, tmp, ir_dir, llc):
     bindir = os.path.join(build, "bin")
-    src = os.path.join(ROOT, "samples", name, name + ".cpp")
     base = os.path.join(tmp, name)
     ir = os.path.join(ir_dir or tmp, name + ".ll")
     if not (ir_dir and os.path.exists(ir)):
-        run([f"{bindir}/trax-cc", "-O2", "-g", "-emit-llvm", src, "-o", ir])
+        sample_ir.program_ir(bindir, name, ir, "samples.py", debug=True)
     llc = llc or f"{bindir}/trax-llc"
     run([llc, "-O2", ir, "-o", base + ".s"])
     run([llc, "-O2", "-filetype=obj", ir, "-o", base + ".o"])
