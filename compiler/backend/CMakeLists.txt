@@ -56,6 +56,8 @@ add_library(TRaX SHARED
   TRaXAliasAnalysis.cpp
   TRaXAsmPrinter.cpp
   TRaXFrameLowering.cpp
+  TRaXInlineAsmCheck.cpp
+  TRaXInlineAsmConstraints.cpp
   TRaXInstrInfo.cpp
   TRaXISelDAGToDAG.cpp
   TRaXISelLowering.cpp

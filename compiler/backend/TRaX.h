@@ -15,6 +15,8 @@ class TRaXTargetMachine;
 FunctionPass *createTRaXISelDag(TRaXTargetMachine &TM, CodeGenOptLevel OptLevel);
 /// Spills values live through register-starved loops around them (before RA).
 FunctionPass *createTRaXSplitAroundLoopsPass();
+/// Located errors for inline asm that TRaX cannot honour, before selection.
+FunctionPass *createTRaXInlineAsmCheckPass(const TRaXTargetMachine &TM);
 
 /// Address spaces (docs/isa.md "Memory").
 namespace TRaXAS {

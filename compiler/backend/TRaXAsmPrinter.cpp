@@ -1,7 +1,8 @@
 //===-- TRaXAsmPrinter.cpp - TRaX machine code to MC ----------------------===//
 //
 // Lowers MachineInstrs to MCInsts (expanding the call/return/branch pseudos to jal and
-// jalr) and hands them to the assembly or object streamer.
+// jalr) and hands them to the assembly or object streamer; prints the operands of
+// inline assembly (%0, %z0, %i0, %a0, memory operands as imm(reg)).
 //
 //===----------------------------------------------------------------------===//
 
@@ -34,6 +35,10 @@ public:
   StringRef getPassName() const override { return "TRaX Assembly Printer"; }
 
   void emitInstruction(const MachineInstr *MI) override;
+  bool PrintAsmOperand(const MachineInstr *MI, unsigned OpNo,
+                       const char *ExtraCode, raw_ostream &OS) override;
+  bool PrintAsmMemoryOperand(const MachineInstr *MI, unsigned OpNo,
+                             const char *ExtraCode, raw_ostream &OS) override;
 
 private:
   MCOperand lowerSymbolOperand(const MachineOperand &MO, MCSymbol *Sym) const;
@@ -145,6 +150,91 @@ void TRaXAsmPrinter::emitInstruction(const MachineInstr *MI) {
   MCInst Inst;
   lowerInstruction(*MI, Inst);
   EmitToStreamer(*OutStreamer, Inst);
+}
+
+static void printRegister(Register Reg, raw_ostream &OS) {
+  OS << TRaXInstPrinter::getRegisterName(Reg, TRaX::ABIRegAltName);
+}
+
+// Modifiers as RISC-V's: %z0 is `zero` for a constant 0, %i0 is "i" when the
+// operand is an immediate (`add%i2` gives addi), %a0 a register as an address
+// `0(reg)`; %c0 and %n0 are LLVM's (the constant, its negation). A true result
+// is an "invalid operand" error at the user's asm statement.
+bool TRaXAsmPrinter::PrintAsmOperand(const MachineInstr *MI, unsigned OpNo,
+                                     const char *ExtraCode, raw_ostream &OS) {
+  const MachineOperand &MO = MI->getOperand(OpNo);
+  if (ExtraCode && ExtraCode[0]) {
+    if (ExtraCode[1])
+      return true;
+    switch (ExtraCode[0]) {
+    case 'z':
+      if (MO.isImm() && MO.getImm() == 0) {
+        printRegister(TRaX::R0, OS);
+        return false;
+      }
+      if (!MO.isReg())
+        return true;
+      break;
+    case 'i':
+      if (!MO.isReg())
+        OS << 'i';
+      return false;
+    case 'a':
+      if (!MO.isReg())
+        return AsmPrinter::PrintAsmOperand(MI, OpNo, ExtraCode, OS);
+      OS << "0(";
+      printRegister(MO.getReg(), OS);
+      OS << ')';
+      return false;
+    default:
+      return AsmPrinter::PrintAsmOperand(MI, OpNo, ExtraCode, OS);
+    }
+  }
+  switch (MO.getType()) {
+  case MachineOperand::MO_Register:
+    printRegister(MO.getReg(), OS);
+    return false;
+  case MachineOperand::MO_Immediate:
+    OS << MO.getImm();
+    return false;
+  case MachineOperand::MO_GlobalAddress:
+    PrintSymbolOperand(MO, OS);
+    return false;
+  case MachineOperand::MO_BlockAddress:
+  case MachineOperand::MO_ExternalSymbol: {
+    MCOperand MCOp;
+    if (!lowerOperand(MO, MCOp) || !MCOp.isExpr())
+      return true;
+    MCOp.getExpr()->print(OS, MAI);
+    return false;
+  }
+  default:
+    return true;
+  }
+}
+
+// A memory operand is a base register and a byte offset (or %lo(sym)), as
+// SelectInlineAsmMemoryOperand made it: `imm(reg)`, what lw/sw take.
+bool TRaXAsmPrinter::PrintAsmMemoryOperand(const MachineInstr *MI,
+                                           unsigned OpNo, const char *ExtraCode,
+                                           raw_ostream &OS) {
+  if (ExtraCode && ExtraCode[0])
+    return true;
+  const MachineOperand &Base = MI->getOperand(OpNo);
+  if (!Base.isReg() || OpNo + 1 >= MI->getNumOperands())
+    return true;
+  const MachineOperand &Offset = MI->getOperand(OpNo + 1);
+  MCOperand MCOp;
+  if (Offset.isImm())
+    OS << Offset.getImm();
+  else if (lowerOperand(Offset, MCOp) && MCOp.isExpr())
+    MCOp.getExpr()->print(OS, MAI);
+  else
+    return true;
+  OS << '(';
+  printRegister(Base.getReg(), OS);
+  OS << ')';
+  return false;
 }
 
 extern "C" LLVM_EXTERNAL_VISIBILITY void LLVMInitializeTRaXAsmPrinter() {

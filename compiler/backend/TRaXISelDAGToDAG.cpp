@@ -29,6 +29,11 @@ public:
   }
 
   void Select(SDNode *N) override;
+  /// `m`, `o` and `A` operands: the `imm(reg)` of the local-store loads and
+  /// stores.
+  bool SelectInlineAsmMemoryOperand(const SDValue &Op,
+                                    InlineAsm::ConstraintCode ConstraintID,
+                                    std::vector<SDValue> &OutOps) override;
 
   // Complex patterns (TRaXInstrInfo.td).
   bool selectAddrLocal(SDValue Addr, SDValue &Base, SDValue &Offset);
@@ -218,6 +223,24 @@ bool TRaXDAGToDAGISel::selectAddrLocal(SDValue Addr, SDValue &Base,
   Base = Addr;
   Offset = CurDAG->getTargetConstant(0, DL, MVT::i32);
   return true;
+}
+
+bool TRaXDAGToDAGISel::SelectInlineAsmMemoryOperand(
+    const SDValue &Op, InlineAsm::ConstraintCode ConstraintID,
+    std::vector<SDValue> &OutOps) {
+  switch (ConstraintID) {
+  case InlineAsm::ConstraintCode::m:
+  case InlineAsm::ConstraintCode::o:
+  case InlineAsm::ConstraintCode::A: {
+    SDValue Base, Offset;
+    selectAddrLocal(Op, Base, Offset);
+    OutOps.push_back(Base);
+    OutOps.push_back(Offset);
+    return false;
+  }
+  default:
+    return true;
+  }
 }
 
 SDValue TRaXDAGToDAGISel::wordOf(SDValue Ptr) {

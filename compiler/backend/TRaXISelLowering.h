@@ -78,6 +78,27 @@ public:
   bool isCheapToSpeculateCttz(Type *Ty) const override { return false; }
   bool isCheapToSpeculateCtlz(Type *Ty) const override { return false; }
 
+  // Inline assembly (TRaXInlineAsmConstraints.cpp; docs/backend.md "Inline
+  // assembly").
+  ConstraintType getConstraintType(StringRef Constraint) const override;
+  std::pair<unsigned, const TargetRegisterClass *>
+  getRegForInlineAsmConstraint(const TargetRegisterInfo *TRI,
+                               StringRef Constraint, MVT VT) const override;
+  InlineAsm::ConstraintCode
+  getInlineAsmMemConstraint(StringRef ConstraintCode) const override;
+  void LowerAsmOperandForConstraint(SDValue Op, StringRef Constraint,
+                                    std::vector<SDValue> &Ops,
+                                    SelectionDAG &DAG) const override;
+  /// The value range an immediate constraint letter (I, J, K) accepts, if it is
+  /// one: the limits of the instruction fields it stands for.
+  static std::optional<std::pair<int64_t, int64_t>>
+  immediateConstraintRange(StringRef Constraint);
+  /// The register a `{name}` constraint names: a TRaX name (r5, a1, t8, ...) or
+  /// the RISC-V name the riscv32 front end writes (x10 is RISC-V's a0, so TRaX's
+  /// a0); 0 if there is none. `Why` then says why.
+  static unsigned namedRegister(const TargetRegisterInfo *TRI, StringRef Name,
+                                std::string *Why = nullptr);
+
   MachineBasicBlock *
   EmitInstrWithCustomInserter(MachineInstr &MI,
                               MachineBasicBlock *BB) const override;

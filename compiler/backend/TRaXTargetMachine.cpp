@@ -83,6 +83,7 @@ public:
 
   void addIRPasses() override {
     addPass(createTRaXExternalAAWrapperPass());
+    addPass(createTRaXInlineAsmCheckPass(getTRaXTargetMachine()));
     TargetPassConfig::addIRPasses();
   }
 

@@ -9,6 +9,7 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "MCTargetDesc/TRaXBaseInfo.h"
 #include "MCTargetDesc/TRaXMCExpr.h"
 #include "MCTargetDesc/TRaXMCTargetDesc.h"
 #include "TargetInfo/TRaXTargetInfo.h"
@@ -233,26 +234,7 @@ static const MCPhysReg GPRByEncoding[64] = {
 // r0..r63, or a software name of docs/isa.md: zero ra sp fp a0-a7 t0-t23
 // s0-s27.
 MCRegister TRaXAsmParser::matchRegister(StringRef Name) const {
-  std::string Lower = Name.lower();
-  StringRef N = Lower;
-  int Number = StringSwitch<int>(N)
-                   .Case("zero", 0)
-                   .Case("ra", 1)
-                   .Case("sp", 2)
-                   .Case("fp", 3)
-                   .Default(-1);
-  unsigned Index;
-  if (Number < 0 && N.size() >= 2 && !N.drop_front().getAsInteger(10, Index) &&
-      (N.size() == 2 || N[1] != '0')) {
-    struct Bank {
-      char Letter;
-      unsigned First, Count;
-    };
-    for (Bank B : {Bank{'r', 0, 64}, Bank{'a', 4, 8}, Bank{'t', 12, 24},
-                   Bank{'s', 36, 28}})
-      if (N[0] == B.Letter && Index < B.Count)
-        Number = B.First + Index;
-  }
+  int Number = TRaXII::registerEncoding(Name.lower());
   return Number < 0 ? MCRegister() : MCRegister(GPRByEncoding[Number]);
 }
 
