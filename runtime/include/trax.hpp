@@ -9,6 +9,7 @@
 #include "trax/intrinsics.hpp"
 #include "trax/math.hpp"
 #include "trax/print.hpp"
+#include "trax/simtrax.hpp"
 #include "trax/slots.h"
 
 // The program's entry point, run by every thread (C linkage: the start-up code

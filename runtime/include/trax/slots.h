@@ -24,11 +24,20 @@
 #define TRAX_EPSILON 18
 #define TRAX_START_HAMMERSLEY 19
 #define TRAX_NUM_NODES 21
+#define TRAX_START_COSTS 22 // per-node SAH cost table
+#define TRAX_START_ALT_BVH 24 // -1: no second BVH copy is built
+#define TRAX_START_SUBTREE_SIZES 26 // per-node subtree size table
 #define TRAX_START_TRIANGLES 28
 #define TRAX_NUM_TRIANGLES 29
 #define TRAX_START_TEX_COORDS 30
 #define TRAX_START_ZBUFFER 31
+// START_SCENE + 8 x NUM_NODES, as simtrax computes it; no parent table is built there
+// (simtrax built one only with --store-parent-pointers or --subtree-size).
+#define TRAX_START_PARENT_POINTERS 32
+#define TRAX_START_SUBTREE_IDS 33 // -1: no treelets
+#define TRAX_NUM_SUBTREES 34 // 0: no treelets
 #define TRAX_NUM_TMS 35
+#define TRAX_PACK_SPLIT_AXIS 38 // 0: BVH nodes never pack the split axis
 #define TRAX_NUM_MATLS 39
 
 // Words 0..TRAX_HEADER_WORDS-1 are the header; the first part (the frame buffer) starts after
