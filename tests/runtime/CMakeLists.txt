@@ -7,3 +7,11 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/runtime/lib/math.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 target_link_libraries(trax_runtime_tests PRIVATE GTest::gtest_main)
 gtest_discover_tests(trax_runtime_tests)
+
+# snprintf's formatter (runtime/lib/format.cpp, built as for --host) against the simulator's
+# printf formatter; the test stands in for the host runtime's print.
+add_executable(trax_format_tests FormatWordsTest.cpp ${CMAKE_SOURCE_DIR}/runtime/lib/format.cpp)
+target_include_directories(trax_format_tests PRIVATE ${CMAKE_SOURCE_DIR}/runtime/include)
+target_compile_definitions(trax_format_tests PRIVATE TRAX_HOST=1)
+target_link_libraries(trax_format_tests PRIVATE trax_format GTest::gtest_main)
+gtest_discover_tests(trax_format_tests)
