@@ -6,6 +6,7 @@
 // `clang-19 --target=riscv32-unknown-elf -march=rv32imaf -mabi=ilp32f`.
 #include "FrontEnd.h"
 
+#include "AsmLocations.h"
 #include "Toolchain.h"
 #include "TraxRules.h"
 
@@ -170,7 +171,12 @@ compileSource(const Options &options, const Toolchain &toolchain,
     facts.hadErrors = true;
     return nullptr;
   }
-  return action.takeModule();
+  std::unique_ptr<llvm::Module> module = action.takeModule();
+  // The backend runs after this SourceManager is gone: keep inline asm
+  // locations in the module (AsmLocations.h).
+  if (module)
+    recordAsmLocations(*module, compiler.getSourceManager());
+  return module;
 }
 
 } // namespace trax::driver

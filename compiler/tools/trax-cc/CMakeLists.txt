@@ -14,6 +14,7 @@ add_executable(trax-cc
   ${driver_dir}/Optimize.cpp
   ${driver_dir}/SlotMask.cpp
   ${driver_dir}/Backend.cpp
+  ${driver_dir}/AsmLocations.cpp
   ${driver_dir}/HostBuild.cpp)
 target_include_directories(trax-cc PRIVATE ${driver_dir} ${CMAKE_SOURCE_DIR}/runtime/include)
 target_include_directories(trax-cc SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
