@@ -32,8 +32,8 @@ using namespace llvm;
 namespace {
 
 const char *const SupportedConstraints =
-    "TRaX supports r, f (the same registers), i, n, s, X, I (14-bit signed), "
-    "J (zero), K (0..31), m, o, A (local-store memory) and {register}";
+    "TRaX supports r and f (one register file), i, n, s, S, X, I (14-bit "
+    "signed), J (zero), K (0..31), m, o, A (local-store memory) and {register}";
 
 class TRaXInlineAsmCheck : public FunctionPass {
   const TRaXTargetMachine &TM;

@@ -2,9 +2,10 @@
 //
 // The TRaX meaning of GCC inline-asm constraints (docs/backend.md "Inline
 // assembly"): `r` and `f` are the one register file (floats live in the general
-// registers), `I`/`J`/`K` the immediate fields of the ISA, `m`/`o`/`A` a
-// local-store address `imm(reg)`, `{name}` one register. TRaXInlineAsmCheck.cpp
-// turns what is refused here into located errors before selection.
+// registers), `I`/`J`/`K` the immediate fields of the ISA, `S` a symbol,
+// `m`/`o`/`A` a local-store address `imm(reg)`, `{name}` one register.
+// TRaXInlineAsmCheck.cpp turns what is refused here into located errors before
+// selection.
 //
 //===----------------------------------------------------------------------===//
 
@@ -36,6 +37,8 @@ TRaXTargetLowering::getConstraintType(StringRef Constraint) const {
     case 's':
     case 'X':
       return TargetLowering::getConstraintType(Constraint);
+    case 'S': // RISC-V's symbolic address: GCC's s
+      return C_Other;
     default:
       // 'V', '<', '>' (no auto-increment addressing), 'E'/'F' (float
       // immediates: TRaX has none), other targets' letters.
@@ -151,5 +154,7 @@ void TRaXTargetLowering::LowerAsmOperandForConstraint(
     }
     return;
   }
+  if (Constraint == "S")
+    return TargetLowering::LowerAsmOperandForConstraint(Op, "s", Ops, DAG);
   TargetLowering::LowerAsmOperandForConstraint(Op, Constraint, Ops, DAG);
 }
