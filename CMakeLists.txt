@@ -37,6 +37,20 @@ find_package(LLVM 19.1 REQUIRED CONFIG HINTS /usr/lib/llvm-19/lib/cmake/llvm)
 message(STATUS "LLVM ${LLVM_PACKAGE_VERSION} from ${LLVM_DIR}")
 set(TRAX_LLVM_TOOLS_DIR ${LLVM_TOOLS_BINARY_DIR})
 
+# The standard library of TRaX code (docs/runtime.md "Standard library"): LLVM's libc++ 19
+# headers (Debian libc++-19-dev), picolibc's C headers (Debian picolibc-riscv64-unknown-elf;
+# TRaX builds only) and GLM, seen through a folder that holds nothing but glm/ so that the
+# host's C headers beside it in /usr/include stay out of TRaX code.
+find_path(TRAX_LIBCXX_INCLUDE __config_site PATHS ${LLVM_LIBRARY_DIR}/../include/c++/v1
+          /usr/lib/llvm-19/include/c++/v1 NO_DEFAULT_PATH REQUIRED)
+find_path(TRAX_C_LIBRARY_INCLUDE picolibc.h PATHS /usr/lib/picolibc/riscv64-unknown-elf/include
+          NO_DEFAULT_PATH REQUIRED)
+find_path(TRAX_GLM_PARENT glm/glm.hpp REQUIRED)
+set(TRAX_GLM_INCLUDE ${CMAKE_BINARY_DIR}/lib/trax/glm-include)
+file(MAKE_DIRECTORY ${TRAX_GLM_INCLUDE})
+file(CREATE_LINK ${TRAX_GLM_PARENT}/glm ${TRAX_GLM_INCLUDE}/glm SYMBOLIC)
+install(DIRECTORY ${TRAX_GLM_INCLUDE} DESTINATION lib/trax)
+
 enable_testing()
 find_package(GTest REQUIRED)
 include(GoogleTest)

@@ -1,8 +1,14 @@
 # The TRaX runtime: trax.hpp (header-only API), the runtime bitcode that trax-cc links into
 # every program (libtrax_rt.bc: start-up code, memcpy/memset, math), and the --host runtime
 # (libtrax_host.so) that `trax-cc --host` programs link.
-set(trax_runtime_sources lib/start.cpp lib/memory.cpp lib/math.cpp lib/int64.cpp)
-file(GLOB_RECURSE trax_runtime_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/*)
+# The C and C++ library functions TRaX code calls (docs/runtime.md "Standard library"): the ones
+# whose results a host C library would not reproduce (math, qsort, rand) are in --host builds
+# too; the rest only on TRaX (the host's compute the same).
+set(trax_libc_both_sources lib/cmath.cpp lib/qsort.cpp lib/rand.cpp)
+set(trax_runtime_sources lib/start.cpp lib/memory.cpp lib/math.cpp lib/int64.cpp lib/format.cpp
+  ${trax_libc_both_sources} lib/cstring.cpp lib/cstdlib.cpp lib/cstdio.cpp lib/cxxabi.cpp)
+file(GLOB_RECURSE trax_runtime_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/*
+  ${CMAKE_CURRENT_SOURCE_DIR}/std/include/*)
 
 # Bitcode, compiled by trax-cc itself (the same rules and target as user code).
 if(TARGET trax-cc)
@@ -13,7 +19,7 @@ if(TARGET trax-cc)
     set(part ${CMAKE_CURRENT_BINARY_DIR}/bitcode/${name}.bc)
     add_custom_command(OUTPUT ${part}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/bitcode
-      COMMAND trax-cc -c -emit-llvm -O2 ${CMAKE_CURRENT_SOURCE_DIR}/${src} -o ${part}
+      COMMAND trax-cc -c -emit-llvm -O2 -Wno-trax-mutable-global ${CMAKE_CURRENT_SOURCE_DIR}/${src} -o ${part}
       DEPENDS trax-cc ${CMAKE_CURRENT_SOURCE_DIR}/${src} ${trax_runtime_headers}
       COMMENT "Compiling the TRaX runtime: ${src}")
     list(APPEND trax_rt_parts ${part})
@@ -34,7 +40,8 @@ find_package(CLI11 REQUIRED CONFIG)
 # libraries directly.
 find_library(TRAX_OIIO_LIBRARY OpenImageIO REQUIRED)
 find_library(TRAX_OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
-add_library(trax_host SHARED host/HostMachine.cpp host/HostMain.cpp lib/math.cpp
+add_library(trax_host SHARED host/HostMachine.cpp host/HostMain.cpp lib/math.cpp lib/format.cpp
+  ${trax_libc_both_sources}
   ${CMAKE_SOURCE_DIR}/simulator/tools/trax-sim/ImageOutput.cpp)
 target_include_directories(trax_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_SOURCE_DIR}/simulator/tools/trax-sim)
@@ -67,4 +74,58 @@ file(WRITE ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/trax/host-flags.txt "${trax_host_fl
 install(FILES ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/trax/host-flags.txt DESTINATION lib/trax)
 
 install(DIRECTORY include/ DESTINATION include/trax-runtime)
+install(DIRECTORY std/include/ DESTINATION include/trax-runtime/std)
 install(TARGETS trax_host LIBRARY DESTINATION lib)
+
+# --host programs: libc++'s compiled parts under the TRaX configuration (host_libcxx.cpp).
+set(trax_host_libcxx ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/trax/host-libcxx.o)
+add_custom_command(OUTPUT ${trax_host_libcxx}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/trax
+  COMMAND ${LLVM_TOOLS_BINARY_DIR}/clang++ -std=c++20 -O2 -fPIC -c -nostdinc++
+          -isystem ${CMAKE_CURRENT_SOURCE_DIR}/std/include -isystem ${TRAX_LIBCXX_INCLUDE}
+          ${CMAKE_CURRENT_SOURCE_DIR}/lib/host_libcxx.cpp -o ${trax_host_libcxx}
+  DEPENDS lib/host_libcxx.cpp lib/SortInstances.inc std/include/__config_site
+  COMMENT "Compiling libc++'s parts for --host programs")
+add_custom_target(trax_host_libcxx ALL DEPENDS ${trax_host_libcxx})
+install(FILES ${trax_host_libcxx} DESTINATION lib/trax)
+
+# --- libtrax_rt.a: the runtime as TRaX ELF objects (docs/driver.md "Objects and assembly") ---
+# For programs linked from objects rather than as a whole program (`trax-cc -S x.cpp; trax-as
+# x.s -o x.o; trax-cc x.o`): trax-cc hands it to trax-ld after the objects. Each bitcode part
+# above becomes one member (trax-llc), except start.cpp: elf_start.cpp's _start, which also
+# runs the objects' .init_array constructors, takes its place. Every definition is made weak,
+# so that an object defining one itself (the assembly of a whole program has _start, memcpy
+# ...) wins instead of clashing. Needs the backend, so it is a target of its own.
+if(TARGET trax-cc AND TARGET trax-llc)
+  set(trax_rt_archive ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/trax/libtrax_rt.a)
+  set(trax_rt_elf_start ${CMAKE_CURRENT_BINARY_DIR}/bitcode/elf_start.bc)
+  add_custom_command(OUTPUT ${trax_rt_elf_start}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/bitcode
+    COMMAND trax-cc -c -emit-llvm -O2 ${CMAKE_CURRENT_SOURCE_DIR}/lib/elf_start.cpp
+      -o ${trax_rt_elf_start}
+    DEPENDS trax-cc ${CMAKE_CURRENT_SOURCE_DIR}/lib/elf_start.cpp ${trax_runtime_headers}
+    COMMENT "Compiling the TRaX runtime: lib/elf_start.cpp")
+  set(trax_rt_objects)
+  foreach(part ${trax_rt_parts} ${trax_rt_elf_start})
+    get_filename_component(name ${part} NAME_WE)
+    if(name STREQUAL "start")
+      continue()
+    endif()
+    set(object ${CMAKE_CURRENT_BINARY_DIR}/objects/${name}.o)
+    add_custom_command(OUTPUT ${object}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/objects
+      COMMAND trax-llc -O2 -filetype=obj ${part} -o ${object}.strong
+      COMMAND ${LLVM_TOOLS_BINARY_DIR}/llvm-objcopy --weaken ${object}.strong ${object}
+      DEPENDS trax-llc ${part}
+      COMMENT "Compiling the TRaX runtime object ${name}.o")
+    list(APPEND trax_rt_objects ${object})
+  endforeach()
+  add_custom_command(OUTPUT ${trax_rt_archive}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/trax
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${trax_rt_archive}
+    COMMAND ${LLVM_TOOLS_BINARY_DIR}/llvm-ar rcs ${trax_rt_archive} ${trax_rt_objects}
+    DEPENDS ${trax_rt_objects}
+    COMMENT "Archiving the TRaX runtime objects (libtrax_rt.a)")
+  add_custom_target(trax_runtime_archive ALL DEPENDS ${trax_rt_archive})
+  install(FILES ${trax_rt_archive} DESTINATION lib/trax)
+endif()

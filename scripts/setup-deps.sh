@@ -11,6 +11,8 @@ packages=(
   libtinyobjloader-dev zlib1g-dev libzstd-dev libedit-dev libcurl4-openssl-dev libxml2-dev
   libffi-dev libncurses-dev
   libclang-rt-19-dev
+  # The standard library of TRaX code (docs/runtime.md "Standard library").
+  libc++-19-dev picolibc-riscv64-unknown-elf
 )
 
 missing=()

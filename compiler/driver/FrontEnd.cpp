@@ -7,6 +7,7 @@
 #include "FrontEnd.h"
 
 #include "AsmLocations.h"
+#include "RefusedHeaders.h"
 #include "Toolchain.h"
 #include "TraxRules.h"
 
@@ -36,6 +37,7 @@ protected:
   std::unique_ptr<clang::ASTConsumer>
   CreateASTConsumer(clang::CompilerInstance &ci,
                     llvm::StringRef file) override {
+    checkRefusedHeaders(ci);
     std::vector<std::unique_ptr<clang::ASTConsumer>> consumers;
     consumers.push_back(createTraxRulesConsumer(ci, rules_, facts_));
     consumers.push_back(EmitLLVMOnlyAction::CreateASTConsumer(ci, file));
@@ -55,6 +57,7 @@ public:
 protected:
   std::unique_ptr<clang::ASTConsumer>
   CreateASTConsumer(clang::CompilerInstance &ci, llvm::StringRef) override {
+    checkRefusedHeaders(ci);
     return createTraxRulesConsumer(ci, rules_, facts_);
   }
 
@@ -77,13 +80,20 @@ std::vector<std::string> clangArguments(const Options &o, const Toolchain &t,
       t.clangExecutable, "--target=riscv32-unknown-elf", "-march=rv32imaf",
       "-mabi=ilp32f", "-ffreestanding", "-fno-exceptions", "-fno-rtti",
       "-fno-math-errno", "-fno-threadsafe-statics", "-fno-use-cxa-atexit",
-      "-nostdinc++", "-msmall-data-limit=0",
+      "-msmall-data-limit=0",
       "-std=" + languageStandard(o, path),
       // Without FMA every multiply and add rounds separately, as on --host.
       o.fma ? "-ffp-contract=on" : "-ffp-contract=off",
       "-O" + std::to_string(o.optLevel), "-Xclang", "-disable-llvm-passes",
-      "-c", "-emit-llvm", "-isystem", t.runtimeInclude, "-DTRAX=1",
-      "-D__TRAX__=1"};
+      "-c", "-emit-llvm", "-DTRAX=1", "-D__TRAX__=1"};
+  // The standard library (docs/runtime.md "Standard library"): nothing of the
+  // host's, then trax.hpp, our overrides, libc++, clang's own headers, the C
+  // library and GLM. All are system headers, so the TRaX rules check only the
+  // user's code.
+  args.insert(args.end(),
+              {"-nostdinc++", "-nostdlibinc", "-isystem", t.runtimeInclude,
+               "-isystem", t.stdOverrideInclude, "-isystem", t.libcxxInclude,
+               "-idirafter", t.cLibraryInclude, "-idirafter", t.glmInclude});
   if (o.debugInfo)
     args.push_back("-g");
   if (o.approxSpecial) {

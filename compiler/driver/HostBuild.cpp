@@ -1,17 +1,22 @@
 #include "HostBuild.h"
 
 #include "FrontEnd.h"
+#include "MathCalls.h"
+#include "Toolchain.h"
 
+#include <llvm/Bitcode/BitcodeWriter.h>
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/Module.h>
 #include <llvm/IRReader/IRReader.h>
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/FileUtilities.h>
 #include <llvm/Support/MemoryBuffer.h>
+#include <llvm/Support/Path.h>
 #include <llvm/Support/Program.h>
 #include <llvm/Support/SourceMgr.h>
 #include <llvm/Support/raw_ostream.h>
 
+#include <list>
 #include <optional>
 
 namespace trax::driver {
@@ -53,6 +58,54 @@ std::optional<uint64_t> traxSlotMask(const Options &options,
   return std::nullopt;
 }
 
+int run(const std::string &program, const std::vector<std::string> &args,
+        bool verbose) {
+  if (verbose) {
+    llvm::errs() << "trax-cc: host build:";
+    for (const std::string &a : args)
+      llvm::errs() << ' ' << a;
+    llvm::errs() << '\n';
+  }
+  std::vector<llvm::StringRef> refs(args.begin(), args.end());
+  std::string error;
+  int rc =
+      llvm::sys::ExecuteAndWait(program, refs, std::nullopt, {}, 0, 0, &error);
+  if (rc < 0) {
+    llvm::errs() << "trax-cc: error: cannot run '" << program << "': " << error
+                 << "\n";
+    return 1;
+  }
+  return rc == 0 ? 0 : 1;
+}
+
+std::string replaceExtension(const std::string &input, const char *ext) {
+  llvm::SmallString<128> name(llvm::sys::path::filename(input));
+  llvm::sys::path::replace_extension(name, ext);
+  return std::string(name);
+}
+
+bool rewriteFloatMath(const std::string &bitcode, llvm::LLVMContext &context) {
+  llvm::SMDiagnostic error;
+  std::unique_ptr<llvm::Module> module =
+      llvm::parseIRFile(bitcode, error, context);
+  if (!module) {
+    error.print("trax-cc", llvm::errs());
+    return false;
+  }
+  if (callRuntimeForFloatMath(*module) == 0)
+    return true;
+  std::error_code ec;
+  llvm::raw_fd_ostream out(bitcode, ec);
+  if (!ec)
+    llvm::WriteBitcodeToFile(*module, out);
+  out.close();
+  if (ec || out.has_error()) {
+    llvm::errs() << "trax-cc: error: cannot write '" << bitcode << "'\n";
+    return false;
+  }
+  return true;
+}
+
 } // namespace
 
 int buildForHost(const Options &options, const Toolchain &toolchain) {
@@ -72,17 +125,22 @@ int buildForHost(const Options &options, const Toolchain &toolchain) {
     return 0;
 
   std::string clangxx = toolchain.clangExecutable + "++";
-  std::vector<std::string> args = {
-      clangxx, "-std=" + options.standard,
-      "-O" + std::to_string(options.optLevel),
+  // Flags of every step. The standard library is the TRaX build's (our libc++
+  // configuration over LLVM's libc++ headers) over the host's C headers, so
+  // that both builds run the same std::sort, <cmath> overloads and GLM.
+  std::vector<std::string> common = {
+      "-std=" + options.standard, "-O" + std::to_string(options.optLevel),
       // The same arithmetic as TRaX: no contraction, unsigned char, no errno.
       "-ffp-contract=off", "-funsigned-char", "-fno-math-errno", "-DTRAX=0",
-      "-DTRAX_HOST=1", "-isystem", toolchain.runtimeInclude};
+      "-DTRAX_HOST=1"};
+  const std::vector<std::string> includes = {
+      "-nostdinc++", "-isystem", toolchain.runtimeInclude, "-isystem",
+      toolchain.stdOverrideInclude, "-isystem", toolchain.libcxxInclude};
   if (options.debugInfo)
-    args.push_back("-g");
+    common.push_back("-g");
   // Only the host build gets double (the TRaX check above stays float).
   if (options.reference)
-    args.push_back("-DTRAX_REAL_DOUBLE=1");
+    common.push_back("-DTRAX_REAL_DOUBLE=1");
   // Flags the host runtime was built with that its programs need too
   // (sanitizers).
   if (auto flags = llvm::MemoryBuffer::getFile(toolchain.hostLibraryDir +
@@ -91,65 +149,103 @@ int buildForHost(const Options &options, const Toolchain &toolchain) {
     (*flags)->getBuffer().split(words, ' ', -1, false);
     for (llvm::StringRef w : words)
       if (!w.trim().empty())
-        args.push_back(w.trim().str());
+        common.push_back(w.trim().str());
   }
-  for (const std::string &a : options.frontEndArgs)
-    args.push_back(a);
-  if (options.stage == Stage::Compile)
-    args.push_back("-c");
-  else if (options.stage == Stage::Assembly)
-    args.push_back("-S");
-  for (const std::string &input : options.inputs)
-    args.push_back(input);
+
+  std::list<llvm::FileRemover> temporaries; // (a vector would move and delete them)
+  auto temporary = [&](const char *suffix, std::string &path) {
+    llvm::SmallString<128> name;
+    if (auto ec = llvm::sys::fs::createTemporaryFile("trax-cc-host", suffix,
+                                                     name)) {
+      llvm::errs() << "trax-cc: error: cannot create a temporary file: "
+                   << ec.message() << "\n";
+      return false;
+    }
+    path = std::string(name);
+    temporaries.emplace_back(path);
+    return true;
+  };
+
+  std::vector<std::string> objects;
+  for (const std::string &input : options.inputs) {
+    llvm::StringRef ext = llvm::sys::path::extension(input);
+    bool source = ext == ".cpp" || ext == ".cc" || ext == ".cxx" ||
+                  ext == ".C" || ext == ".c" || ext == ".c++" || input == "-";
+    if (!source) {
+      objects.push_back(input);
+      continue;
+    }
+    // 1. Front end to unoptimised IR; 2. the float math calls of the TRaX
+    // build (MathCalls.h); 3. optimisation and code generation.
+    std::string bitcode;
+    if (!temporary("bc", bitcode))
+      return 1;
+    std::vector<std::string> frontEnd = {clangxx};
+    frontEnd.insert(frontEnd.end(), common.begin(), common.end());
+    frontEnd.insert(frontEnd.end(), includes.begin(), includes.end());
+    frontEnd.insert(frontEnd.end(), options.frontEndArgs.begin(),
+                    options.frontEndArgs.end());
+    frontEnd.insert(frontEnd.end(), {"-c", "-emit-llvm", "-Xclang",
+                                     "-disable-llvm-passes", input, "-o",
+                                     bitcode});
+    if (run(clangxx, frontEnd, options.verbose))
+      return 1;
+    if (!rewriteFloatMath(bitcode, context))
+      return 1;
+    std::string out;
+    if (options.stage == Stage::Compile || options.stage == Stage::Assembly) {
+      out = options.output.empty()
+                ? replaceExtension(input,
+                                   options.stage == Stage::Compile ? "o" : "s")
+                : options.output;
+    } else if (!temporary("o", out)) {
+      return 1;
+    }
+    std::vector<std::string> backEnd = {clangxx};
+    backEnd.insert(backEnd.end(), common.begin(), common.end());
+    backEnd.insert(backEnd.end(),
+                   {options.stage == Stage::Assembly ? "-S" : "-c", bitcode,
+                    "-o", out});
+    if (run(clangxx, backEnd, options.verbose))
+      return 1;
+    objects.push_back(out);
+  }
+  if (options.stage != Stage::Link)
+    return 0;
+
+  std::vector<std::string> args = {clangxx};
+  args.insert(args.end(), common.begin(), common.end());
+  args.insert(args.end(), objects.begin(), objects.end());
   // The program's slot mask, for the host runtime's scene loader
   // (trax_host_slots_read, runtime/host/HostMain.cpp).
-  llvm::SmallString<128> maskSource;
-  std::optional<llvm::FileRemover> removeMaskSource;
-  if (options.stage == Stage::Link) {
-    std::optional<uint64_t> mask = traxSlotMask(options, toolchain, context);
-    if (!mask) {
-      llvm::errs() << "trax-cc: warning: no .trax.slots mask for the host "
-                      "build; it builds every scene part the files allow\n";
-    } else if (!llvm::sys::fs::createTemporaryFile("trax-cc-slots", "cpp",
-                                                   maskSource)) {
-      removeMaskSource.emplace(maskSource);
-      std::error_code ec;
-      llvm::raw_fd_ostream out(maskSource, ec);
-      out << "extern \"C\" const unsigned long long trax_host_slots_read = "
-          << *mask << "ull;\n";
-      out.close();
-      if (!ec && !out.has_error())
-        args.push_back(std::string(maskSource));
-    }
+  std::optional<uint64_t> mask = traxSlotMask(options, toolchain, context);
+  std::string maskSource;
+  if (!mask) {
+    llvm::errs() << "trax-cc: warning: no .trax.slots mask for the host "
+                    "build; it builds every scene part the files allow\n";
+  } else if (temporary("cpp", maskSource)) {
+    std::error_code ec;
+    llvm::raw_fd_ostream out(maskSource, ec);
+    out << "extern \"C\" const unsigned long long trax_host_slots_read = "
+        << *mask << "ull;\n";
+    out.close();
+    if (!ec && !out.has_error())
+      args.push_back(maskSource); // (includes nothing)
   }
-  if (!options.output.empty()) {
-    args.push_back("-o");
-    args.push_back(options.output);
-  }
-  if (options.stage == Stage::Link) {
-    args.push_back("-L" + toolchain.hostLibraryDir);
-    args.push_back("-Wl,-rpath," + toolchain.hostLibraryDir);
-    args.push_back("-ltrax_host");
-    for (const std::string &a : options.linkArgs)
-      args.push_back(a);
-    args.push_back("-lpthread");
-  }
-  std::vector<llvm::StringRef> refs(args.begin(), args.end());
-  if (options.verbose) {
-    llvm::errs() << "trax-cc: host build:";
-    for (const std::string &a : args)
-      llvm::errs() << ' ' << a;
-    llvm::errs() << '\n';
-  }
-  std::string error;
-  int rc =
-      llvm::sys::ExecuteAndWait(clangxx, refs, std::nullopt, {}, 0, 0, &error);
-  if (rc < 0) {
-    llvm::errs() << "trax-cc: error: cannot run '" << clangxx << "': " << error
-                 << "\n";
-    return 1;
-  }
-  return rc == 0 ? 0 : 1;
+  // What libc++'s headers expect from its compiled library (std::sort's extern
+  // instantiations, the abort handler), built with the same configuration.
+  std::string libcxxParts = toolchain.hostLibraryDir + "/trax/host-libcxx.o";
+  if (llvm::sys::fs::exists(libcxxParts))
+    args.push_back(libcxxParts);
+  args.insert(args.end(), {"-o", options.output.empty() ? "a.out"
+                                                        : options.output});
+  args.push_back("-L" + toolchain.hostLibraryDir);
+  args.push_back("-Wl,-rpath," + toolchain.hostLibraryDir);
+  args.push_back("-ltrax_host");
+  for (const std::string &a : options.linkArgs)
+    args.push_back(a);
+  args.push_back("-lpthread");
+  return run(clangxx, args, options.verbose);
 }
 
 } // namespace trax::driver

@@ -1,5 +1,7 @@
 #include "Retarget.h"
 
+#include "MathCalls.h"
+
 #include <llvm/ADT/StringSwitch.h>
 #include <llvm/IR/Attributes.h>
 #include <llvm/IR/Function.h>
@@ -80,6 +82,7 @@ void annotateOperation(llvm::Function &f, Effect effect) {
 } // namespace
 
 void retargetToTrax(llvm::Module &module) {
+  callRuntimeForFloatMath(module);
   module.setTargetTriple(traxTriple);
   module.setDataLayout(traxDataLayout);
   for (llvm::Function &f : module) {

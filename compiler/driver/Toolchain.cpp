@@ -22,6 +22,13 @@ Toolchain findToolchain(const char *argv0) {
   std::string prefix = std::string(llvm::sys::path::parent_path(t.binDir));
   t.runtimeInclude = firstExisting(
       {prefix + "/include/trax-runtime", TRAX_SOURCE_RUNTIME_INCLUDE});
+  t.stdOverrideInclude =
+      firstExisting({prefix + "/include/trax-runtime/std",
+                     TRAX_SOURCE_RUNTIME_INCLUDE "/../std/include"});
+  t.libcxxInclude = TRAX_LIBCXX_INCLUDE;
+  t.cLibraryInclude = TRAX_C_LIBRARY_INCLUDE;
+  t.glmInclude = firstExisting({prefix + "/lib/trax/glm-include",
+                                TRAX_BUILD_GLM_INCLUDE});
   t.runtimeBitcode = prefix + "/lib/trax/libtrax_rt.bc";
   t.backendLibrary = prefix + "/lib/libTRaX.so";
   t.hostLibraryDir = prefix + "/lib";

@@ -11,6 +11,14 @@ namespace trax::driver {
 struct Toolchain {
   std::string binDir; // trax-cc's own directory (trax-ld lives here too)
   std::string runtimeInclude; // trax.hpp
+  // The standard library of TRaX code (docs/runtime.md "Standard library"), in
+  // search order: our overrides (libc++'s site configuration, C header
+  // wrappers), LLVM's libc++ headers, then after clang's own headers a C
+  // library's headers (TRaX only; --host uses the host's) and GLM.
+  std::string stdOverrideInclude;
+  std::string libcxxInclude;
+  std::string cLibraryInclude;
+  std::string glmInclude; // a folder holding only glm/
   std::string runtimeBitcode; // libtrax_rt.bc
   std::string backendLibrary; // libTRaX.so
   std::string hostLibraryDir; // libtrax_host.so

@@ -22,6 +22,7 @@ bool isRuntimeEntry(llvm::StringRef name) {
       .Cases("_start", "memcpy", "memset", "memmove", true)
       .Cases("__ashldi3", "__lshrdi3", "__ashrdi3", "__muldi3", true)
       .Cases("__divdi3", "__udivdi3", "__moddi3", "__umoddi3", true)
+      .Cases("__fixsfdi", "__fixunssfdi", "__floatdisf", "__floatundisf", true)
       .Default(false);
 }
 
@@ -50,6 +51,33 @@ void runConstructorsFromStart(llvm::Module &module) {
   for (auto &[priority, f] : calls)
     builder.CreateCall(f);
   ctors->eraseFromParent();
+}
+
+// A program that registers destructors of static objects (atexit, with
+// -fno-use-cxa-atexit) runs them when trax_main returns: _start calls the
+// runtime's __traxrt_run_atexit before it halts. Programs without static
+// destructors do not pay for the call.
+bool registersExitFunctions(const llvm::Module &module) {
+  for (const char *name : {"atexit", "__cxa_atexit"})
+    if (const llvm::Function *f = module.getFunction(name); f && !f->use_empty())
+      return true;
+  return false;
+}
+
+void runExitFunctionsBeforeHalt(llvm::Module &module) {
+  llvm::Function *start = module.getFunction("_start");
+  llvm::Function *run = module.getFunction("__traxrt_run_atexit");
+  if (!start || start->isDeclaration() || !run)
+    return;
+  llvm::SmallVector<llvm::CallInst *, 2> halts;
+  for (llvm::BasicBlock &block : *start)
+    for (llvm::Instruction &i : block)
+      if (auto *call = llvm::dyn_cast<llvm::CallInst>(&i))
+        if (llvm::Function *callee = call->getCalledFunction();
+            callee && callee->getName() == "__trax_halt")
+          halts.push_back(call);
+  for (llvm::CallInst *halt : halts)
+    llvm::CallInst::Create(run->getFunctionType(), run, "", halt);
 }
 
 } // namespace
@@ -109,12 +137,17 @@ linkProgram(std::vector<std::unique_ptr<llvm::Module>> units,
   for (llvm::Function &f : *runtime)
     if (!f.isDeclaration() && isRuntimeEntry(f.getName()))
       program->getOrInsertFunction(f.getName(), f.getFunctionType());
+  bool exitFunctions = registersExitFunctions(*program);
+  if (exitFunctions)
+    program->getOrInsertFunction("__traxrt_run_atexit", voidFn);
   if (linker.linkInModule(std::move(runtime), llvm::Linker::LinkOnlyNeeded)) {
     llvm::errs() << "trax-cc: error: cannot link the runtime '" << runtimePath
                  << "'\n";
     return nullptr;
   }
   runConstructorsFromStart(*program);
+  if (exitFunctions)
+    runExitFunctionsBeforeHalt(*program);
   return program;
 }
 

@@ -125,3 +125,67 @@ int64_t __muldi3(int64_t a, int64_t b) {
 }
 
 } // extern "C"
+
+// Float <-> 64-bit integer conversions (the backend's libcalls for fptosi,
+// fptoui, sitofp and uitofp on i64). Float to integer truncates and saturates
+// like TRaX's 32-bit conversions (NaN gives 0); integer to float rounds to
+// nearest, ties to even, as the hardware conversion does.
+namespace {
+uint64_t floatMagnitudeToUnsigned(uint32_t bits, uint64_t limit) {
+  int exponent = static_cast<int>((bits >> 23) & 0xff) - 127;
+  if (exponent < 0)
+    return 0;
+  if (exponent >= 64 || (limit >> exponent) == 0)
+    return limit;
+  uint64_t mantissa = (bits & 0x7fffffu) | 0x800000u;
+  uint64_t value = exponent >= 23 ? mantissa << (exponent - 23)
+                                  : mantissa >> (23 - exponent);
+  return value > limit ? limit : value;
+}
+
+float unsignedToFloat(uint64_t v) {
+  if (v == 0)
+    return 0.0f;
+  int top = 63 - __builtin_clzll(v);
+  if (top < 24)
+    return static_cast<float>(static_cast<uint32_t>(v));
+  int drop = top - 23;
+  uint64_t kept = v >> drop;
+  uint64_t rest = v & ((uint64_t(1) << drop) - 1);
+  uint64_t half = uint64_t(1) << (drop - 1);
+  if (rest > half || (rest == half && (kept & 1)))
+    ++kept; // may carry to 2^24: still exact below
+  uint32_t exponent = static_cast<uint32_t>(drop + 23 + 127);
+  if (kept == (uint64_t(1) << 24)) {
+    kept >>= 1;
+    ++exponent;
+  }
+  return __builtin_bit_cast(float, (exponent << 23) |
+                                       (static_cast<uint32_t>(kept) & 0x7fffffu));
+}
+} // namespace
+
+extern "C" {
+int64_t __fixsfdi(float a) {
+  uint32_t bits = __builtin_bit_cast(uint32_t, a);
+  if ((bits & 0x7fffffffu) > 0x7f800000u)
+    return 0; // NaN
+  if (bits >> 31)
+    return -static_cast<int64_t>(
+        floatMagnitudeToUnsigned(bits, uint64_t(1) << 63) - 1) - 1;
+  return static_cast<int64_t>(
+      floatMagnitudeToUnsigned(bits, (uint64_t(1) << 63) - 1));
+}
+uint64_t __fixunssfdi(float a) {
+  uint32_t bits = __builtin_bit_cast(uint32_t, a);
+  if ((bits & 0x7fffffffu) > 0x7f800000u || (bits >> 31))
+    return 0; // NaN, negative
+  return floatMagnitudeToUnsigned(bits, ~uint64_t(0));
+}
+float __floatdisf(int64_t a) {
+  float f = unsignedToFloat(a < 0 ? 0 - static_cast<uint64_t>(a)
+                                  : static_cast<uint64_t>(a));
+  return a < 0 ? -f : f;
+}
+float __floatundisf(uint64_t a) { return unsignedToFloat(a); }
+} // extern "C"

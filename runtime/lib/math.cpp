@@ -14,7 +14,7 @@ TRAX_ALWAYS_INLINE float floatOf(unsigned b) {
   return __builtin_bit_cast(float, b);
 }
 TRAX_ALWAYS_INLINE bool isNaN(float x) { return x != x; }
-constexpr float infinity = __builtin_inff();
+constexpr float floatInfinity = __builtin_inff();
 constexpr float quietNaN = __builtin_nanf("");
 
 // 2^k for k in [-126, 127], exactly.
@@ -165,7 +165,7 @@ float round(float x) {
 }
 
 float fmod(float x, float y) {
-  if (isNaN(x) || isNaN(y) || fabs(x) == infinity || y == 0.0f)
+  if (isNaN(x) || isNaN(y) || fabs(x) == floatInfinity || y == 0.0f)
     return quietNaN;
   float ay = fabs(y);
   float r = fabs(x);
@@ -180,7 +180,7 @@ float fmod(float x, float y) {
 }
 
 float sin(float x) {
-  if (isNaN(x) || fabs(x) == infinity)
+  if (isNaN(x) || fabs(x) == floatInfinity)
     return quietNaN;
   int q;
   float r = reduceHalfPi(x, q);
@@ -189,7 +189,7 @@ float sin(float x) {
 }
 
 float cos(float x) {
-  if (isNaN(x) || fabs(x) == infinity)
+  if (isNaN(x) || fabs(x) == floatInfinity)
     return quietNaN;
   int q;
   float r = reduceHalfPi(x, q);
@@ -198,7 +198,7 @@ float cos(float x) {
 }
 
 float tan(float x) {
-  if (isNaN(x) || fabs(x) == infinity)
+  if (isNaN(x) || fabs(x) == floatInfinity)
     return quietNaN;
   int q;
   float r = reduceHalfPi(x, q);
@@ -221,9 +221,9 @@ float atan2(float y, float x) {
   float v;
   if (ay == 0.0f) {
     v = __builtin_signbit(x) ? pi : 0.0f;
-  } else if (ax == infinity && ay == infinity) {
+  } else if (ax == floatInfinity && ay == floatInfinity) {
     v = x > 0.0f ? 0.25f * pi : 0.75f * pi;
-  } else if (ax == 0.0f || ay == infinity) {
+  } else if (ax == 0.0f || ay == floatInfinity) {
     v = 0.5f * pi;
   } else if (ay <= ax) {
     v = atanUnit(ay / ax);
@@ -258,7 +258,7 @@ float exp(float x) {
   if (isNaN(x))
     return x;
   if (x > 88.7228394f)
-    return infinity;
+    return floatInfinity;
   if (x < -103.972084f)
     return 0.0f;
   constexpr float log2e = 1.44269504f;
@@ -280,7 +280,7 @@ float exp2(float x) {
   if (isNaN(x))
     return x;
   if (x >= 128.0f)
-    return infinity;
+    return floatInfinity;
   if (x < -150.0f)
     return 0.0f;
   float k = roundToInt(x);
@@ -292,8 +292,8 @@ float log(float x) {
   if (isNaN(x) || x < 0.0f)
     return quietNaN;
   if (x == 0.0f)
-    return -infinity;
-  if (x == infinity)
+    return -floatInfinity;
+  if (x == floatInfinity)
     return x;
   int k;
   float f = splitLog(x, k);
@@ -307,8 +307,8 @@ float log2(float x) {
   if (isNaN(x) || x < 0.0f)
     return quietNaN;
   if (x == 0.0f)
-    return -infinity;
-  if (x == infinity)
+    return -floatInfinity;
+  if (x == floatInfinity)
     return x;
   int k;
   float f = splitLog(x, k);
@@ -331,11 +331,11 @@ float pow(float x, float y) {
     return quietNaN;
   float result;
   if (ax == 0.0f)
-    result = y < 0.0f ? infinity : 0.0f;
-  else if (ax == infinity)
-    result = y < 0.0f ? 0.0f : infinity;
-  else if (fabs(y) == infinity)
-    result = (ax > 1.0f) == (y > 0.0f) ? infinity : 0.0f;
+    result = y < 0.0f ? floatInfinity : 0.0f;
+  else if (ax == floatInfinity)
+    result = y < 0.0f ? 0.0f : floatInfinity;
+  else if (fabs(y) == floatInfinity)
+    result = (ax > 1.0f) == (y > 0.0f) ? floatInfinity : 0.0f;
   else
     result = exp2(y * log2(ax));
   return (x < 0.0f && yOdd) ? -result : result;

@@ -53,52 +53,71 @@ constexpr float pi = 3.14159265358979323846f;
 
 } // namespace trax
 
-// simtrax code calls these unqualified. (A host file that includes <cmath> too
-// defines TRAX_NO_GLOBAL_MATH and uses the trax:: names.)
+// simtrax code calls the C library's names unqualified (sqrt(x), fabs(x),
+// sinf(x) ...): they come from <math.h> (the C functions are the runtime's, so
+// they give the bits of the trax:: functions above; libc++ adds the float
+// overloads). trax.hpp adds simtrax's min, max and clamp, as templates so that
+// integers stay exact (min(16777217, 16777219) is 16777217, not a float), and
+// so that a program's own min/max/clamp functions take precedence.
 #ifndef TRAX_NO_GLOBAL_MATH
-using trax::abs;
-using trax::acos;
-using trax::asin;
-using trax::atan;
-using trax::atan2;
-using trax::ceil;
-using trax::clamp;
-using trax::copysign;
-using trax::cos;
-using trax::exp;
-using trax::exp2;
-using trax::fabs;
-using trax::floor;
-using trax::fmax;
-using trax::fmin;
-using trax::fmod;
-using trax::log;
-using trax::log10;
-using trax::log2;
-using trax::pow;
-using trax::round;
+#include <math.h>
+#include <stdlib.h>
+
+namespace trax::detail {
+template <bool> struct EnableIfArithmetic {};
+template <> struct EnableIfArithmetic<true> {
+  using type = int;
+};
+// (A trait of our own: the host runtime is compiled by GCC, which lacks
+// clang's __is_arithmetic, and no standard header may be assumed here.)
+template <class T> inline constexpr bool isArithmetic = false;
+#define TRAX_ARITHMETIC(T) template <> inline constexpr bool isArithmetic<T> = true;
+TRAX_ARITHMETIC(bool)
+TRAX_ARITHMETIC(char)
+TRAX_ARITHMETIC(signed char)
+TRAX_ARITHMETIC(unsigned char)
+TRAX_ARITHMETIC(short)
+TRAX_ARITHMETIC(unsigned short)
+TRAX_ARITHMETIC(int)
+TRAX_ARITHMETIC(unsigned)
+TRAX_ARITHMETIC(long)
+TRAX_ARITHMETIC(unsigned long)
+TRAX_ARITHMETIC(long long)
+TRAX_ARITHMETIC(unsigned long long)
+TRAX_ARITHMETIC(float)
+TRAX_ARITHMETIC(double)
+TRAX_ARITHMETIC(long double)
+#undef TRAX_ARITHMETIC
+template <class... T>
+using Arithmetic = typename EnableIfArithmetic<(isArithmetic<T> && ...)>::type;
+} // namespace trax::detail
+
 using trax::rsqrt;
-using trax::sin;
-using trax::sqrt;
-using trax::tan;
-using trax::trunc;
 
-TRAX_ALWAYS_INLINE float sqrtf(float x) { return trax::sqrt(x); }
-TRAX_ALWAYS_INLINE float fabsf(float x) { return trax::fabs(x); }
-TRAX_ALWAYS_INLINE float fminf(float a, float b) { return trax::fmin(a, b); }
-TRAX_ALWAYS_INLINE float fmaxf(float a, float b) { return trax::fmax(a, b); }
-TRAX_ALWAYS_INLINE float floorf(float x) { return trax::floor(x); }
-TRAX_ALWAYS_INLINE float ceilf(float x) { return trax::ceil(x); }
-TRAX_ALWAYS_INLINE float sinf(float x) { return trax::sin(x); }
-TRAX_ALWAYS_INLINE float cosf(float x) { return trax::cos(x); }
-TRAX_ALWAYS_INLINE float tanf(float x) { return trax::tan(x); }
-TRAX_ALWAYS_INLINE float atan2f(float y, float x) { return trax::atan2(y, x); }
-TRAX_ALWAYS_INLINE float expf(float x) { return trax::exp(x); }
-TRAX_ALWAYS_INLINE float logf(float x) { return trax::log(x); }
-TRAX_ALWAYS_INLINE float powf(float x, float y) { return trax::pow(x, y); }
-
-// simtrax's min/max (floats).
-TRAX_ALWAYS_INLINE float min(float a, float b) { return trax::fmin(a, b); }
-TRAX_ALWAYS_INLINE float max(float a, float b) { return trax::fmax(a, b); }
+// The usual arithmetic conversions pick the type: two ints compare as ints, an
+// int and a float as floats (fmin/fmax: one instruction, IEEE minNum/maxNum).
+template <class A, class B, class R = decltype(A() + B()),
+          trax::detail::Arithmetic<A, B> = 0>
+TRAX_ALWAYS_INLINE constexpr R min(A a, B b) {
+  if constexpr (__is_same(R, float))
+    return __builtin_fminf(a, b);
+  else
+    return static_cast<R>(b) < static_cast<R>(a) ? static_cast<R>(b)
+                                                 : static_cast<R>(a);
+}
+template <class A, class B, class R = decltype(A() + B()),
+          trax::detail::Arithmetic<A, B> = 0>
+TRAX_ALWAYS_INLINE constexpr R max(A a, B b) {
+  if constexpr (__is_same(R, float))
+    return __builtin_fmaxf(a, b);
+  else
+    return static_cast<R>(a) < static_cast<R>(b) ? static_cast<R>(b)
+                                                 : static_cast<R>(a);
+}
+template <class X, class L, class H, class R = decltype(X() + L() + H()),
+          trax::detail::Arithmetic<X, L, H> = 0>
+TRAX_ALWAYS_INLINE constexpr R clamp(X x, L lo, H hi) {
+  return min(max(static_cast<R>(x), static_cast<R>(lo)), static_cast<R>(hi));
+}
 
 #endif // TRAX_NO_GLOBAL_MATH

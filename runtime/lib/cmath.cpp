@@ -1,0 +1,268 @@
+// The C library's float math functions (sinf, powf, hypotf, ...) for TRaX code
+// and --host builds: std::sin(float), ::sin(float) and sinf all end here (the
+// driver turns clang's math intrinsics into these calls, compiler/driver/
+// MathCalls.cpp), so they give the bits of the trax:: functions of math.cpp.
+// Each is exported under its C name with an asm label, so this file needs no C
+// header's declaration (whose exception specifications differ between C
+// libraries). The double functions are not here: using one is a TRaX-rule
+// error at the user's line.
+#include "trax/math.hpp"
+
+#define TRAX_C_FUNCTION(result, cname, parameters)                             \
+  extern "C" result trax_c_##cname parameters __asm__(#cname);                 \
+  extern "C" result trax_c_##cname parameters
+
+namespace {
+
+TRAX_ALWAYS_INLINE unsigned bitsOf(float x) {
+  return __builtin_bit_cast(unsigned, x);
+}
+TRAX_ALWAYS_INLINE float floatOf(unsigned b) {
+  return __builtin_bit_cast(float, b);
+}
+TRAX_ALWAYS_INLINE bool isNaN(float x) { return x != x; }
+constexpr float floatInfinity = __builtin_inff();
+
+// Rounds to an integer-valued float, ties to even (the current and only
+// rounding mode, so rint and nearbyint too).
+float roundHalfEven(float x) {
+  if (!(trax::fabs(x) < 8388608.0f)) // 2^23: already integral (or NaN/inf)
+    return x;
+  constexpr float shifter = 8388608.0f;
+  float r = x > 0.0f ? (x + shifter) - shifter : (x - shifter) + shifter;
+  return trax::copysign(r, x); // -0.3 rounds to -0
+}
+
+// x * 2^n for any n (three steps keep every factor a normal float).
+float scaleBy(float x, int n) {
+  if (n > 300)
+    n = 300;
+  if (n < -300)
+    n = -300;
+  while (n > 127) {
+    x *= floatOf(254u << 23);
+    n -= 127;
+  }
+  while (n < -126) {
+    x *= floatOf(1u << 23); // 2^-126
+    n += 126;
+  }
+  return x * floatOf(static_cast<unsigned>(n + 127) << 23);
+}
+
+// The exponent of a finite nonzero x, as ilogb (subnormals included).
+int exponentOf(float x) {
+  unsigned b = bitsOf(x) & 0x7fffffffu;
+  int e = static_cast<int>(b >> 23);
+  if (e != 0)
+    return e - 127;
+  return (31 - __builtin_clz(b)) - 149; // subnormal: b * 2^-149
+}
+
+} // namespace
+
+TRAX_C_FUNCTION(float, sqrtf, (float x)) { return trax::sqrt(x); }
+TRAX_C_FUNCTION(float, fabsf, (float x)) { return trax::fabs(x); }
+TRAX_C_FUNCTION(float, fminf, (float a, float b)) { return trax::fmin(a, b); }
+TRAX_C_FUNCTION(float, fmaxf, (float a, float b)) { return trax::fmax(a, b); }
+TRAX_C_FUNCTION(float, copysignf, (float x, float s)) {
+  return trax::copysign(x, s);
+}
+TRAX_C_FUNCTION(float, fdimf, (float a, float b)) {
+  return isNaN(a) || isNaN(b) ? a + b : (a > b ? a - b : 0.0f);
+}
+
+TRAX_C_FUNCTION(float, floorf, (float x)) { return trax::floor(x); }
+TRAX_C_FUNCTION(float, ceilf, (float x)) { return trax::ceil(x); }
+TRAX_C_FUNCTION(float, truncf, (float x)) { return trax::trunc(x); }
+TRAX_C_FUNCTION(float, roundf, (float x)) { return trax::round(x); }
+TRAX_C_FUNCTION(float, roundevenf, (float x)) { return roundHalfEven(x); }
+TRAX_C_FUNCTION(float, rintf, (float x)) { return roundHalfEven(x); }
+TRAX_C_FUNCTION(float, nearbyintf, (float x)) { return roundHalfEven(x); }
+// Out-of-range and NaN conversions give TRaX's saturated float-to-int result.
+TRAX_C_FUNCTION(long, lroundf, (float x)) {
+  return static_cast<long>(trax::round(x));
+}
+TRAX_C_FUNCTION(long long, llroundf, (float x)) {
+  return static_cast<long long>(trax::round(x));
+}
+TRAX_C_FUNCTION(long, lrintf, (float x)) {
+  return static_cast<long>(roundHalfEven(x));
+}
+TRAX_C_FUNCTION(long long, llrintf, (float x)) {
+  return static_cast<long long>(roundHalfEven(x));
+}
+TRAX_C_FUNCTION(float, fmodf, (float x, float y)) { return trax::fmod(x, y); }
+// x - n*y with n = x/y rounded to even: exact, from fmod's exact remainder.
+TRAX_C_FUNCTION(float, remainderf, (float x, float y)) {
+  if (isNaN(x) || isNaN(y) || trax::fabs(x) == floatInfinity || y == 0.0f)
+    return __builtin_nanf("");
+  float ay = trax::fabs(y);
+  float r = trax::fmod(trax::fabs(x), ay); // 0 <= r < |y|, exact
+  // Round the quotient to nearest, ties to even: compare 2r with |y|.
+  float twiceR = r + r; // exact unless it overflows, and then it exceeds |y|
+  bool above = twiceR > ay || twiceR == floatInfinity;
+  if (twiceR == ay) {
+    // A tie: the quotient's parity decides (fmod of 2|y| tells it).
+    float q2 = trax::fmod(trax::fabs(x), ay + ay);
+    above = q2 >= ay;
+  }
+  if (above)
+    r -= ay;
+  return x < 0.0f ? -r : r;
+}
+
+TRAX_C_FUNCTION(float, ldexpf, (float x, int n)) { return scaleBy(x, n); }
+TRAX_C_FUNCTION(float, scalbnf, (float x, int n)) { return scaleBy(x, n); }
+TRAX_C_FUNCTION(float, frexpf, (float x, int *e)) {
+  if (x == 0.0f || isNaN(x) || trax::fabs(x) == floatInfinity) {
+    *e = 0;
+    return x;
+  }
+  int k = exponentOf(x) + 1;
+  *e = k;
+  return scaleBy(x, -k);
+}
+TRAX_C_FUNCTION(int, ilogbf, (float x)) {
+  if (x == 0.0f)
+    return -2147483647 - 1; // FP_ILOGB0
+  if (isNaN(x))
+    return -2147483647 - 1; // FP_ILOGBNAN
+  if (trax::fabs(x) == floatInfinity)
+    return 2147483647;
+  return exponentOf(x);
+}
+TRAX_C_FUNCTION(float, logbf, (float x)) {
+  if (isNaN(x))
+    return x;
+  if (x == 0.0f)
+    return -floatInfinity;
+  if (trax::fabs(x) == floatInfinity)
+    return floatInfinity;
+  return static_cast<float>(exponentOf(x));
+}
+TRAX_C_FUNCTION(float, modff, (float x, float *integral)) {
+  float i = trax::trunc(x);
+  *integral = i;
+  if (trax::fabs(x) == floatInfinity)
+    return trax::copysign(0.0f, x);
+  return trax::copysign(x - i, x);
+}
+TRAX_C_FUNCTION(float, nextafterf, (float x, float y)) {
+  if (isNaN(x) || isNaN(y))
+    return x + y;
+  if (x == y)
+    return y;
+  if (x == 0.0f)
+    return trax::copysign(floatOf(1), y);
+  unsigned b = bitsOf(x);
+  bool up = (y > x) == (x > 0.0f);
+  return floatOf(up ? b + 1 : b - 1);
+}
+
+TRAX_C_FUNCTION(float, sinf, (float x)) { return trax::sin(x); }
+TRAX_C_FUNCTION(float, cosf, (float x)) { return trax::cos(x); }
+TRAX_C_FUNCTION(float, tanf, (float x)) { return trax::tan(x); }
+TRAX_C_FUNCTION(float, asinf, (float x)) { return trax::asin(x); }
+TRAX_C_FUNCTION(float, acosf, (float x)) { return trax::acos(x); }
+TRAX_C_FUNCTION(float, atanf, (float x)) { return trax::atan(x); }
+TRAX_C_FUNCTION(float, atan2f, (float y, float x)) {
+  return trax::atan2(y, x);
+}
+TRAX_C_FUNCTION(float, expf, (float x)) { return trax::exp(x); }
+TRAX_C_FUNCTION(float, exp2f, (float x)) { return trax::exp2(x); }
+TRAX_C_FUNCTION(float, exp10f, (float x)) {
+  return trax::exp2(x * 3.32192809f);
+}
+TRAX_C_FUNCTION(float, logf, (float x)) { return trax::log(x); }
+TRAX_C_FUNCTION(float, log2f, (float x)) { return trax::log2(x); }
+TRAX_C_FUNCTION(float, log10f, (float x)) { return trax::log10(x); }
+TRAX_C_FUNCTION(float, powf, (float x, float y)) { return trax::pow(x, y); }
+// x^n by repeated squaring (what LLVM's powi means: no error bound promised).
+TRAX_C_FUNCTION(float, __powisf2, (float x, int n)) {
+  unsigned m = n < 0 ? 0u - static_cast<unsigned>(n) : static_cast<unsigned>(n);
+  float result = 1.0f;
+  for (float p = x; m; m >>= 1, p *= p)
+    if (m & 1)
+      result *= p;
+  return n < 0 ? 1.0f / result : result;
+}
+
+// expm1 and log1p: exact near 0 where exp(x) - 1 and log(1 + x) cancel.
+TRAX_C_FUNCTION(float, expm1f, (float x)) {
+  if (trax::fabs(x) < 0.5f) {
+    // Taylor to x^9: truncation below 2^-30 for |x| < 1/2.
+    float p = 1.0f / 362880.0f;
+    p = p * x + 1.0f / 40320.0f;
+    p = p * x + 1.0f / 5040.0f;
+    p = p * x + 1.0f / 720.0f;
+    p = p * x + 1.0f / 120.0f;
+    p = p * x + 1.0f / 24.0f;
+    p = p * x + 1.0f / 6.0f;
+    p = p * x + 0.5f;
+    return x + x * x * p;
+  }
+  return trax::exp(x) - 1.0f;
+}
+TRAX_C_FUNCTION(float, log1pf, (float x)) {
+  float u = 1.0f + x;
+  if (u == 1.0f)
+    return x;
+  // log(u) * x / (u - 1) corrects the rounding of 1 + x (Goldberg).
+  return trax::log(u) * (x / (u - 1.0f));
+}
+TRAX_C_FUNCTION(float, sinhf, (float x)) {
+  float a = trax::fabs(x);
+  float e = trax_c_expm1f(a);
+  float r = a < 1.0f ? 0.5f * (e + e / (e + 1.0f)) : 0.5f * (e + 1.0f) - 0.5f / (e + 1.0f);
+  return trax::copysign(r, x);
+}
+TRAX_C_FUNCTION(float, coshf, (float x)) {
+  float e = trax::exp(trax::fabs(x));
+  return 0.5f * e + 0.5f / e;
+}
+TRAX_C_FUNCTION(float, tanhf, (float x)) {
+  float a = trax::fabs(x);
+  if (a > 9.0f)
+    return trax::copysign(1.0f, x);
+  float e = trax_c_expm1f(a + a);
+  return trax::copysign(e / (e + 2.0f), x);
+}
+TRAX_C_FUNCTION(float, asinhf, (float x)) {
+  float a = trax::fabs(x);
+  float r = a > 1e18f ? trax::log(a) + 0.693147181f
+                      : trax_c_log1pf(a + a * a / (1.0f + trax::sqrt(1.0f + a * a)));
+  return trax::copysign(r, x);
+}
+TRAX_C_FUNCTION(float, acoshf, (float x)) {
+  if (x < 1.0f || isNaN(x))
+    return __builtin_nanf("");
+  if (x > 1e18f)
+    return trax::log(x) + 0.693147181f;
+  float t = x - 1.0f;
+  return trax_c_log1pf(t + trax::sqrt(t + t + t * t));
+}
+TRAX_C_FUNCTION(float, atanhf, (float x)) {
+  float a = trax::fabs(x);
+  return trax::copysign(0.5f * trax_c_log1pf((a + a) / (1.0f - a)), x);
+}
+TRAX_C_FUNCTION(float, cbrtf, (float x)) {
+  if (x == 0.0f || isNaN(x) || trax::fabs(x) == floatInfinity)
+    return x;
+  float a = trax::fabs(x);
+  float y = trax::exp2(trax::log2(a) * (1.0f / 3.0f));
+  y = y - (y * y * y - a) / (3.0f * y * y); // one Newton step
+  return trax::copysign(y, x);
+}
+TRAX_C_FUNCTION(float, hypotf, (float x, float y)) {
+  float a = trax::fabs(x), b = trax::fabs(y);
+  if (a == floatInfinity || b == floatInfinity)
+    return floatInfinity;
+  if (isNaN(a) || isNaN(b))
+    return a + b;
+  float big = trax::fmax(a, b), small = trax::fmin(a, b);
+  if (big == 0.0f)
+    return 0.0f;
+  float r = small / big; // no overflow or underflow in the square
+  return big * trax::sqrt(1.0f + r * r);
+}
