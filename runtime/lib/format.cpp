@@ -78,8 +78,14 @@ void putInteger(Output &out, const Spec &spec, unsigned magnitude, char sign,
   char digits[12]; // least significant first; 2^32 has 11 octal digits
   int count = 0;
   const char *alphabet = upper ? "0123456789ABCDEF" : "0123456789abcdef";
-  for (unsigned v = magnitude; v != 0; v /= base)
-    digits[count++] = alphabet[v % base];
+  if (base == 10) { // a division by a constant: a multiply and shifts
+    for (unsigned v = magnitude; v != 0; v /= 10)
+      digits[count++] = static_cast<char>('0' + v % 10);
+  } else {
+    int shift = base == 16 ? 4 : 3;
+    for (unsigned v = magnitude; v != 0; v >>= shift)
+      digits[count++] = alphabet[v & (base - 1)];
+  }
   if (magnitude == 0 && spec.precision != 0)
     digits[count++] = '0'; // "%.0d" of 0 has no digits
   int zeros = spec.precision > count ? spec.precision - count : 0;
@@ -481,7 +487,9 @@ void putHexFloat(Output &out, const Spec &spec, const Float &x, bool upper) {
   out.repeat(' ', pad.after);
 }
 
-void putFloat(Output &out, const Spec &spec, unsigned bits) {
+// Not inlined, so that formatWords' prologue saves only what the integer and
+// string conversions need.
+[[gnu::noinline]] void putFloat(Output &out, const Spec &spec, unsigned bits) {
   Float x = decompose(bits);
   char c = spec.conversion;
   bool upper = c == 'F' || c == 'E' || c == 'G' || c == 'A';
@@ -521,7 +529,7 @@ int stringLength(const char *s) {
 
 // Why formatting stopped: printf would refuse the format, or the format has
 // more conversions than there are argument words.
-enum class Failure { BadFormat, MissingArgument };
+enum class Failure { None, BadFormat, MissingArgument };
 
 // Stops the program the way printf does. On --host, the host printf's own
 // check over the same format, words and strings reports it and exits; on TRaX,
@@ -546,146 +554,169 @@ enum class Failure { BadFormat, MissingArgument };
   return -1;
 }
 
+struct Arguments {
+  const unsigned *words;
+  const char *const *strings;
+  int count;
+  int next = 0;
+};
+
+// One conversion: `f` points after its '%'. Returns where it ends (its last
+// character), or sets `failure`. A function of its own, not part of
+// formatWords' loop: the loop would keep its constants in callee-saved
+// registers, which every call then saves and restores.
+[[gnu::noinline]] const char *convert(Output &out, const char *f,
+                                      Arguments &args, Failure &failure) {
+  Spec spec;
+  for (;; ++f) {
+    if (*f == '-')
+      spec.left = true;
+    else if (*f == '+')
+      spec.plus = true;
+    else if (*f == ' ')
+      spec.space = true;
+    else if (*f == '#')
+      spec.alternate = true;
+    else if (*f == '0')
+      spec.zero = true;
+    else
+      break;
+  }
+  // Digits or `*` (a signed word), if there.
+  bool tooLarge = false;
+  bool missing = false;
+  auto number = [&](int &field) {
+    if (*f == '*') {
+      ++f;
+      if (args.next >= args.count)
+        missing = true;
+      else
+        field = static_cast<int>(args.words[args.next++]);
+      return;
+    }
+    if (*f < '0' || *f > '9')
+      return;
+    int v = 0;
+    while (*f >= '0' && *f <= '9') {
+      v = v * 10 + (*f++ - '0');
+      if (v > MaxWidth) {
+        tooLarge = true;
+        return;
+      }
+    }
+    field = v;
+  };
+  auto refuse = [&](Failure why) {
+    failure = why;
+    return f;
+  };
+  number(spec.width);
+  if (missing)
+    return refuse(Failure::MissingArgument);
+  if (tooLarge || spec.width < -MaxWidth || spec.width > MaxWidth)
+    return refuse(Failure::BadFormat);
+  if (spec.width < -1) { // a negative `*` width: left-justified (as the
+    spec.left = true;    // simulator, -1 counts as no width)
+    spec.width = -spec.width;
+  }
+  if (*f == '.') {
+    ++f;
+    spec.precision = 0;
+    number(spec.precision);
+    if (missing)
+      return refuse(Failure::MissingArgument);
+    if (tooLarge || spec.precision > MaxWidth)
+      return refuse(Failure::BadFormat);
+    if (spec.precision < 0) // a negative `*` precision: none
+      spec.precision = -1;
+  }
+  while (*f == 'h' || *f == 'l' || *f == 'z' || *f == 't' || *f == 'j')
+    ++f; // every argument is one word
+  spec.conversion = *f;
+  if (spec.conversion == '%') {
+    out.put('%');
+    return f;
+  }
+  if (spec.conversion == 0 || !isConversion(spec.conversion))
+    return refuse(Failure::BadFormat);
+  if (args.next >= args.count)
+    return refuse(Failure::MissingArgument);
+  unsigned word = args.words[args.next++];
+  switch (spec.conversion) {
+  case 'd':
+  case 'i': {
+    bool negative = static_cast<int>(word) < 0;
+    putInteger(out, spec, negative ? 0u - word : word, signOf(spec, negative),
+               10, false);
+    break;
+  }
+  case 'u':
+    putInteger(out, spec, word, 0, 10, false);
+    break;
+  case 'x':
+  case 'X':
+    putInteger(out, spec, word, 0, 16, spec.conversion == 'X');
+    break;
+  case 'o':
+    putInteger(out, spec, word, 0, 8, false);
+    break;
+  case 'c': {
+    char c = static_cast<char>(word & 0xff);
+    putPadded(out, spec, &c, 1);
+    break;
+  }
+  case 's': {
+#ifdef TRAX_HOST
+    // A host string word is an index into `strings`.
+    if (word >= static_cast<unsigned>(args.count) || !args.strings[word])
+      return refuse(Failure::BadFormat);
+    const char *s = args.strings[word];
+#else
+    const char *s = reinterpret_cast<const char *>(word);
+#endif
+    // The whole string is read, as the simulator reads it.
+    int n = stringLength(s);
+    if (spec.precision >= 0 && n > spec.precision)
+      n = spec.precision;
+    putPadded(out, spec, s, n);
+    break;
+  }
+  case 'p': {
+    char text[10] = {'0', 'x'};
+    for (int i = 0; i < 8; ++i)
+      text[2 + i] = "0123456789abcdef"[(word >> (28 - 4 * i)) & 15];
+    putPadded(out, spec, text, 10);
+    break;
+  }
+  default:
+    putFloat(out, spec, word);
+    break;
+  }
+  return f;
+}
+
 } // namespace
 
 namespace trax::detail {
 
-int formatWords(char *buffer, unsigned size, const char *format,
-                const unsigned *words, const char *const *strings, int count) {
+// Never inlined: it is large (inlined into a program's one caller it only adds
+// register pressure there), and its stores to the buffer then stay out of the
+// caller's sight, where -O2 removes stores that only a print's %s reads (trax-cc
+// declares print as reading its argument memory only).
+[[gnu::noinline]] int formatWords(char *buffer, unsigned size,
+                                  const char *format, const unsigned *words,
+                                  const char *const *strings, int count) {
   Output out{buffer, size};
-  int next = 0;
-  auto fail = [&](Failure failure) {
-    return stop(failure, format, words, strings, count);
-  };
+  Arguments args{words, strings, count};
   for (const char *f = format; *f != 0; ++f) {
     if (*f != '%') {
       out.put(*f);
       continue;
     }
-    ++f;
-    Spec spec;
-    for (;; ++f) {
-      if (*f == '-')
-        spec.left = true;
-      else if (*f == '+')
-        spec.plus = true;
-      else if (*f == ' ')
-        spec.space = true;
-      else if (*f == '#')
-        spec.alternate = true;
-      else if (*f == '0')
-        spec.zero = true;
-      else
-        break;
-    }
-    // Digits or `*` (a signed word); false when the field is not there.
-    bool tooLarge = false;
-    bool missing = false;
-    auto number = [&](int &field) {
-      if (*f == '*') {
-        ++f;
-        if (next >= count)
-          missing = true;
-        else
-          field = static_cast<int>(words[next++]);
-        return;
-      }
-      if (*f < '0' || *f > '9')
-        return;
-      int v = 0;
-      while (*f >= '0' && *f <= '9') {
-        v = v * 10 + (*f++ - '0');
-        if (v > MaxWidth) {
-          tooLarge = true;
-          return;
-        }
-      }
-      field = v;
-    };
-    number(spec.width);
-    if (missing)
-      return fail(Failure::MissingArgument);
-    if (tooLarge || spec.width < -MaxWidth || spec.width > MaxWidth)
-      return fail(Failure::BadFormat);
-    if (spec.width < -1) { // a negative `*` width: left-justified (as the
-      spec.left = true;    // simulator, -1 counts as no width)
-      spec.width = -spec.width;
-    }
-    if (*f == '.') {
-      ++f;
-      spec.precision = 0;
-      number(spec.precision);
-      if (missing)
-        return fail(Failure::MissingArgument);
-      if (tooLarge || spec.precision > MaxWidth)
-        return fail(Failure::BadFormat);
-      if (spec.precision < 0) // a negative `*` precision: none
-        spec.precision = -1;
-    }
-    while (*f == 'h' || *f == 'l' || *f == 'z' || *f == 't' || *f == 'j')
-      ++f; // every argument is one word
-    spec.conversion = *f;
-    if (spec.conversion == 0)
-      return fail(Failure::BadFormat);
-    if (spec.conversion == '%') {
-      out.put('%');
-      continue;
-    }
-    if (!isConversion(spec.conversion))
-      return fail(Failure::BadFormat);
-    if (next >= count)
-      return fail(Failure::MissingArgument);
-    unsigned word = words[next++];
-    switch (spec.conversion) {
-    case 'd':
-    case 'i': {
-      bool negative = static_cast<int>(word) < 0;
-      putInteger(out, spec, negative ? 0u - word : word,
-                 signOf(spec, negative), 10, false);
-      break;
-    }
-    case 'u':
-      putInteger(out, spec, word, 0, 10, false);
-      break;
-    case 'x':
-    case 'X':
-      putInteger(out, spec, word, 0, 16, spec.conversion == 'X');
-      break;
-    case 'o':
-      putInteger(out, spec, word, 0, 8, false);
-      break;
-    case 'c': {
-      char c = static_cast<char>(word & 0xff);
-      putPadded(out, spec, &c, 1);
-      break;
-    }
-    case 's': {
-#ifdef TRAX_HOST
-      // A host string word is an index into `strings`.
-      if (word >= static_cast<unsigned>(count) || !strings[word])
-        return fail(Failure::BadFormat);
-      const char *s = strings[word];
-#else
-      const char *s = reinterpret_cast<const char *>(word);
-#endif
-      // The whole string is read, as the simulator reads it.
-      int n = stringLength(s);
-      if (spec.precision >= 0 && n > spec.precision)
-        n = spec.precision;
-      putPadded(out, spec, s, n);
-      break;
-    }
-    case 'p': {
-      char text[10] = {'0', 'x'};
-      for (int i = 0; i < 8; ++i)
-        text[2 + i] = "0123456789abcdef"[(word >> (28 - 4 * i)) & 15];
-      putPadded(out, spec, text, 10);
-      break;
-    }
-    default:
-      putFloat(out, spec, word);
-      break;
-    }
+    Failure failure = Failure::None;
+    f = convert(out, f + 1, args, failure);
+    if (failure != Failure::None)
+      return stop(failure, format, words, strings, count);
   }
   if (size > 0)
     buffer[out.length < size ? out.length : size - 1] = 0;
