@@ -8,8 +8,10 @@ add_executable(trax-cc
   ${driver_dir}/Options.cpp
   ${driver_dir}/Toolchain.cpp
   ${driver_dir}/FrontEnd.cpp
+  ${driver_dir}/RefusedHeaders.cpp
   ${driver_dir}/TraxRules.cpp
   ${driver_dir}/Retarget.cpp
+  ${driver_dir}/MathCalls.cpp
   ${driver_dir}/WholeProgram.cpp
   ${driver_dir}/Optimize.cpp
   ${driver_dir}/SlotMask.cpp
@@ -22,7 +24,10 @@ separate_arguments(trax_cc_llvm_defs NATIVE_COMMAND ${LLVM_DEFINITIONS})
 target_compile_definitions(trax-cc PRIVATE ${trax_cc_llvm_defs}
   TRAX_SOURCE_RUNTIME_INCLUDE="${CMAKE_SOURCE_DIR}/runtime/include"
   TRAX_CLANG_RESOURCE_DIR="${LLVM_LIBRARY_DIR}/clang/${LLVM_VERSION_MAJOR}"
-  TRAX_CLANG_EXECUTABLE="${LLVM_TOOLS_BINARY_DIR}/clang")
+  TRAX_CLANG_EXECUTABLE="${LLVM_TOOLS_BINARY_DIR}/clang"
+  TRAX_LIBCXX_INCLUDE="${TRAX_LIBCXX_INCLUDE}"
+  TRAX_C_LIBRARY_INCLUDE="${TRAX_C_LIBRARY_INCLUDE}"
+  TRAX_BUILD_GLM_INCLUDE="${TRAX_GLM_INCLUDE}")
 # Debian's LLVM is built without exceptions and with RTTI.
 target_compile_options(trax-cc PRIVATE -fno-exceptions)
 target_link_libraries(trax-cc PRIVATE clang-cpp LLVM)
