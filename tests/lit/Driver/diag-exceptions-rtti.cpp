@@ -1,4 +1,5 @@
-// Exceptions and RTTI do not exist on TRaX: clang rejects them (-fno-exceptions, -fno-rtti).
+// Exceptions and RTTI do not exist on TRaX: clang rejects them (-fno-exceptions, -fno-rtti),
+// in TRaX's words (TraxRules.cpp).
 // RUN: not trax-cc -fsyntax-only %s 2>&1 | FileCheck %s
 // REQUIRES: trax-cc
 #include "trax.hpp"
@@ -10,13 +11,13 @@ struct Circle : Shape {};
 
 void trax_main() {
   try {
-    // CHECK: diag-exceptions-rtti.cpp:[[@LINE-1]]:3: error: cannot use 'try' with exceptions disabled
+    // CHECK: diag-exceptions-rtti.cpp:[[@LINE-1]]:3: error: 'try': TRaX has no exceptions; return an error value or std::optional
     throw 1;
   } catch (int) {
   }
   Circle c;
   Shape &s = c;
   Circle *p = dynamic_cast<Circle *>(&s);
-  // CHECK: diag-exceptions-rtti.cpp:[[@LINE-1]]:15: error: use of dynamic_cast requires -frtti
+  // CHECK: diag-exceptions-rtti.cpp:[[@LINE-1]]:15: error: 'dynamic_cast': TRaX has no run-time type information; use virtual functions or a type tag
   (void)p;
 }
