@@ -84,7 +84,7 @@ std::string replaceExtension(const std::string &input, const char *ext) {
   return std::string(name);
 }
 
-bool rewriteFloatMath(const std::string &bitcode, llvm::LLVMContext &context) {
+bool prepareHostModule(const std::string &bitcode, llvm::LLVMContext &context) {
   llvm::SMDiagnostic error;
   std::unique_ptr<llvm::Module> module =
       llvm::parseIRFile(bitcode, error, context);
@@ -92,7 +92,14 @@ bool rewriteFloatMath(const std::string &bitcode, llvm::LLVMContext &context) {
     error.print("trax-cc", llvm::errs());
     return false;
   }
-  if (callRuntimeForFloatMath(*module) == 0)
+  unsigned changes = callRuntimeForFloatMath(*module);
+  // Static destructors run at the end of the TRaX thread that registered them
+  // (runtime/host/HostMachine.cpp), as on TRaX, not at process exit.
+  if (llvm::Function *atexit = module->getFunction("atexit")) {
+    atexit->setName("trax_host_atexit");
+    ++changes;
+  }
+  if (changes == 0)
     return true;
   std::error_code ec;
   llvm::raw_fd_ostream out(bitcode, ec);
@@ -133,8 +140,10 @@ int buildForHost(const Options &options, const Toolchain &toolchain) {
       // The same arithmetic as TRaX: no contraction, unsigned char, no errno.
       "-ffp-contract=off", "-funsigned-char", "-fno-math-errno", "-DTRAX=0",
       "-DTRAX_HOST=1"};
+  // Front end only: static destructors through atexit (see prepareHostModule),
+  // and the include environment.
   const std::vector<std::string> includes = {
-      "-nostdinc++", "-isystem", toolchain.runtimeInclude, "-isystem",
+      "-fno-use-cxa-atexit", "-nostdinc++", "-isystem", toolchain.runtimeInclude, "-isystem",
       toolchain.stdOverrideInclude, "-isystem", toolchain.libcxxInclude};
   if (options.debugInfo)
     common.push_back("-g");
@@ -190,7 +199,7 @@ int buildForHost(const Options &options, const Toolchain &toolchain) {
                                      bitcode});
     if (run(clangxx, frontEnd, options.verbose))
       return 1;
-    if (!rewriteFloatMath(bitcode, context))
+    if (!prepareHostModule(bitcode, context))
       return 1;
     std::string out;
     if (options.stage == Stage::Compile || options.stage == Stage::Assembly) {

@@ -33,6 +33,10 @@ struct ThreadState {
   uint32_t random = 0;
   unsigned instructions = 0;
   std::string output;
+  // Static objects' destructors registered in this thread (trax-cc --host
+  // compiles atexit calls as trax_host_atexit): run when its trax_main
+  // returns, as on TRaX.
+  std::vector<void (*)()> exitFunctions;
 };
 
 thread_local ThreadState *self = nullptr;
@@ -236,6 +240,11 @@ void runThreads(const MachineOptions &options, void (*entry)()) {
     workers.emplace_back([&m, i, entry] {
       self = m.threads[i].get();
       entry();
+      while (!self->exitFunctions.empty()) {
+        void (*f)() = self->exitFunctions.back();
+        self->exitFunctions.pop_back();
+        f();
+      }
       std::lock_guard lock(m.syncMutex);
       --m.running; // a halted thread no longer counts for barriers
       m.releaseBarrierIfComplete();
@@ -248,3 +257,13 @@ void runThreads(const MachineOptions &options, void (*entry)()) {
 }
 
 } // namespace trax::host
+
+// atexit of --host programs: inside a TRaX thread, the thread's own list;
+// outside one (a namespace-scope object's constructor before trax_main), the
+// process's.
+extern "C" int trax_host_atexit(void (*function)()) {
+  if (!trax::host::self)
+    return std::atexit(function);
+  trax::host::self->exitFunctions.push_back(function);
+  return 0;
+}

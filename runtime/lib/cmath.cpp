@@ -63,8 +63,32 @@ int exponentOf(float x) {
 
 TRAX_C_FUNCTION(float, sqrtf, (float x)) { return trax::sqrt(x); }
 TRAX_C_FUNCTION(float, fabsf, (float x)) { return trax::fabs(x); }
+#ifdef TRAX_HOST
+// The host compiler turns __builtin_fminf into a call to fminf, which would be
+// this function again: TRaX's minNum/maxNum (a NaN yields the other operand,
+// -0 < +0) written out.
+TRAX_C_FUNCTION(float, fminf, (float a, float b)) {
+  if (isNaN(a))
+    return b;
+  if (isNaN(b))
+    return a;
+  if (a == b)
+    return (bitsOf(a) >> 31) ? a : b;
+  return a < b ? a : b;
+}
+TRAX_C_FUNCTION(float, fmaxf, (float a, float b)) {
+  if (isNaN(a))
+    return b;
+  if (isNaN(b))
+    return a;
+  if (a == b)
+    return (bitsOf(a) >> 31) ? b : a;
+  return a > b ? a : b;
+}
+#else
 TRAX_C_FUNCTION(float, fminf, (float a, float b)) { return trax::fmin(a, b); }
 TRAX_C_FUNCTION(float, fmaxf, (float a, float b)) { return trax::fmax(a, b); }
+#endif
 TRAX_C_FUNCTION(float, copysignf, (float x, float s)) {
   return trax::copysign(x, s);
 }

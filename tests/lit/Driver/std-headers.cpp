@@ -1,12 +1,15 @@
 // The standard library of TRaX code (docs/runtime.md "Standard library"): every supported C
-// and C++ header compiles with no extra flags, and a use of each runs on trax-sim at -O0 and
-// -O2. (The --host comparison of this program is still missing: its host build prints nothing
-// on one TP and hangs on two; see the issue-15 closing note.)
+// and C++ header compiles with no extra flags, a use of each runs on trax-sim at -O0 and -O2,
+// and the --host build prints the same bytes (the static destructor included: it runs when the
+// thread that constructed it finishes, on both).
 // RUN: trax-cc -O2 %s -o %t.o2
 // RUN: trax-sim %t.o2 --tms 1 --tps 2 -q > %t.sim.txt
 // RUN: FileCheck %s < %t.sim.txt
 // RUN: trax-cc -O0 %s -o %t.o0
 // RUN: trax-sim %t.o0 --tms 1 --tps 2 -q | FileCheck %s
+// RUN: trax-cc --host %s -o %t.host
+// RUN: %t.host --tms 1 --tps 2 > %t.host.txt
+// RUN: diff %t.sim.txt %t.host.txt
 // REQUIRES: trax-cc, trax-backend, trax-ld, trax-sim
 #include <assert.h>
 #include <float.h>
