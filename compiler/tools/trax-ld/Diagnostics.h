@@ -3,12 +3,19 @@
 // were shown.
 #pragma once
 
+#include "llvm/Demangle/Demangle.h"
 #include "llvm/Support/Error.h"
 #include "llvm/Support/raw_ostream.h"
 
 #include <string>
 
 namespace traxld {
+
+// A symbol as messages show it: C++ names demangled ('_ZdlPvj' is
+// 'operator delete(void*, unsigned int)'), C names as they are.
+inline std::string displayName(llvm::StringRef Symbol) {
+  return llvm::demangle(Symbol);
+}
 
 class Diagnostics {
 public:

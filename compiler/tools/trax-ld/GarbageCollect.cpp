@@ -1,6 +1,7 @@
 // --gc-sections: keeps only the allocated sections reachable through
-// relocations from the entry point (debug sections and .trax.slots are always
-// kept; their references to removed code resolve to 0).
+// relocations from the entry point and the constructor tables (debug sections
+// and .trax.slots are always kept; their references to removed code resolve to
+// 0).
 #include "Linker.h"
 
 #include "llvm/BinaryFormat/ELF.h"
@@ -27,6 +28,12 @@ void Linker::collectGarbage() {
   auto It = Globals.find(Options.Entry);
   if (It != Globals.end() && It->second->Definition)
     Mark(It->second->Definition->Section);
+  // Constructor tables are reached through __init_array_start, not through a
+  // relocation: keep them (and so the constructors) like ld's KEEP().
+  for (ObjectFile *Obj : Objects)
+    for (auto &Section : Obj->Sections)
+      if (Section && isConstructorTable(*Section))
+        Mark(Section.get());
   // Sections that are never collected still hold references that keep code
   // alive only if the code is otherwise reachable; they are not roots.
   while (!Work.empty()) {

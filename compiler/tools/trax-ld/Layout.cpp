@@ -1,13 +1,16 @@
 // Layout: .text at the instruction-memory base; .rodata, .data (with .sdata)
 // and .bss (with COMMON) in the local-store image from address 256 up; debug
 // sections merged by name at address 0; .trax.slots masks ORed together
-// (dropped if some object with code has none).
+// (dropped if some object with code has none); constructor tables
+// (.init_array) at the end of .rodata.
 #include "Linker.h"
 
 #include "llvm/ADT/StringSet.h"
 #include "llvm/BinaryFormat/ELF.h"
 #include "llvm/Support/Endian.h"
 #include "llvm/Support/MathExtras.h"
+
+#include <algorithm>
 
 using namespace llvm;
 
@@ -43,6 +46,23 @@ uint64_t place(OutputSection &Out, uint64_t Cursor) {
 
 } // namespace
 
+bool isConstructorTable(const InputSection &Section) {
+  return Section.Type == ELF::SHT_INIT_ARRAY ||
+         Section.Type == ELF::SHT_PREINIT_ARRAY;
+}
+
+// .preinit_array first, then .init_array.<priority> in increasing priority,
+// then plain .init_array (priority 65535, as in GNU ld and lld).
+uint32_t constructorPriority(const InputSection &Section) {
+  if (Section.Type == ELF::SHT_PREINIT_ARRAY)
+    return 0;
+  StringRef Name = Section.Name;
+  uint32_t Priority = 65535;
+  if (Name.consume_front(".init_array.") && !Name.getAsInteger(10, Priority))
+    return Priority + 1;
+  return 65536;
+}
+
 void Linker::layoutSections() {
   Text = makeSection(".text", ELF::SHT_PROGBITS,
                      ELF::SHF_ALLOC | ELF::SHF_EXECINSTR);
@@ -51,6 +71,7 @@ void Linker::layoutSections() {
       makeSection(".data", ELF::SHT_PROGBITS, ELF::SHF_ALLOC | ELF::SHF_WRITE);
   Bss = makeSection(".bss", ELF::SHT_NOBITS, ELF::SHF_ALLOC | ELF::SHF_WRITE);
   bool SlotsUnknown = false;
+  std::vector<InputSection *> InitArrays;
   for (ObjectFile *Obj : Objects) {
     bool HasCode = false, HasSlots = false;
     for (auto &Section : Obj->Sections) {
@@ -58,6 +79,16 @@ void Linker::layoutSections() {
         continue;
       HasCode |= Section->Kind == OutputKind::Text && Section->Size > 0;
       HasSlots |= Section->Kind == OutputKind::Slots;
+      llvm::StringRef Name = Section->Name;
+      if ((Name == ".ctors" || Name.starts_with(".ctors.")) &&
+          Section->Size > 0)
+        Diag.error(Obj->Name + ": constructors in " + Name +
+                   " are never run on TRaX: put them in .init_array (as "
+                   "trax-cc and trax-llc do)");
+      if (isConstructorTable(*Section)) {
+        InitArrays.push_back(Section.get());
+        continue;
+      }
       switch (Section->Kind) {
       case OutputKind::Text:
         Text->Members.push_back(Section.get());
@@ -97,6 +128,17 @@ void Linker::layoutSections() {
   }
   if (SlotsUnknown)
     HaveSlots = false; // no .trax.slots: the simulator builds every scene part
+  // Constructor tables go last in .rodata, in priority order, between
+  // __init_array_start and __init_array_end: the start-up code of objects
+  // linked from assembly calls them (whole programs from trax-cc call their
+  // constructors directly and have none).
+  std::stable_sort(InitArrays.begin(), InitArrays.end(),
+                   [](const InputSection *A, const InputSection *B) {
+                     return constructorPriority(*A) < constructorPriority(*B);
+                   });
+  size_t FirstInitArray = Rodata->Members.size();
+  Rodata->Members.insert(Rodata->Members.end(), InitArrays.begin(),
+                         InitArrays.end());
 
   uint64_t TextEnd = place(*Text, Options.TextBase);
   if (TextEnd > UINT32_MAX)
@@ -143,6 +185,13 @@ void Linker::layoutSections() {
   Provide("__bss_start", Bss->Address, Bss.get());
   Provide("__bss_end", Bss->Address + Bss->Size, Bss.get());
   Provide("_end", Cursor, Bss.get());
+  uint32_t RodataEnd = Rodata->Address + Rodata->Size;
+  Provide("__init_array_start",
+          FirstInitArray < Rodata->Members.size()
+              ? Rodata->Address + Rodata->Members[FirstInitArray]->OutputOffset
+              : RodataEnd,
+          Rodata.get());
+  Provide("__init_array_end", RodataEnd, Rodata.get());
 }
 
 // An undefined symbol is an error when the entry needs it or a kept section
@@ -162,9 +211,18 @@ void Linker::checkUndefined() {
         if (!Sym.Global || Sym.Global->isDefined() ||
             Sym.Binding == ELF::STB_WEAK)
           continue;
-        if (Reported.insert(Sym.Name).second)
-          Diag.error("undefined symbol '" + Sym.Name + "', referenced by " +
-                     location(*Section, R.Offset));
+        if (!Reported.insert(Sym.Name).second)
+          continue;
+        auto Origin = Options.ReferenceOrigins.find(Sym.Name);
+        if (Origin != Options.ReferenceOrigins.end()) {
+          Diag.error("undefined symbol '" + displayName(Sym.Name) +
+                     "' referenced from " + Origin->second);
+          continue;
+        }
+        std::string Function = functionAt(*Section, R.Offset);
+        Diag.error("undefined symbol '" + displayName(Sym.Name) +
+                   "', referenced by " + location(*Section, R.Offset) +
+                   (Function.empty() ? "" : " in function '" + Function + "'"));
       }
     }
   }
@@ -179,6 +237,15 @@ std::string Linker::location(const InputSection &Section,
                              uint32_t Offset) const {
   return Section.File->Name + ":(" + Section.Name + "+0x" +
          Twine::utohexstr(Offset).str() + ")";
+}
+
+std::string Linker::functionAt(const InputSection &Section,
+                               uint32_t Offset) const {
+  for (const InputSymbol &Sym : Section.File->Symbols)
+    if (Sym.Type == ELF::STT_FUNC && Sym.Section == &Section &&
+        Sym.Value <= Offset && Offset - Sym.Value < Sym.Size)
+      return displayName(Sym.Name);
+  return "";
 }
 
 } // namespace traxld

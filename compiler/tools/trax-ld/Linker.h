@@ -10,6 +10,7 @@
 
 #include "llvm/ADT/StringMap.h"
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@ struct LinkOptions {
       65536; // the image (without the stack) must fit below this
   bool GcSections = false;
   bool Verbose = false;
+  // --reference-origin <symbol>=<text>: where an undefined <symbol> is
+  // referenced from, when the object is not where the user can look (trax-cc
+  // links a temporary object and names the sources instead).
+  std::map<std::string, std::string> ReferenceOrigins;
 };
 
 class Linker {
@@ -56,6 +61,9 @@ private:
   bool writeExecutable();
 
   std::string location(const InputSection &Section, uint32_t Offset) const;
+  // The function symbol whose code holds Offset of Section, demangled; empty
+  // when there is none.
+  std::string functionAt(const InputSection &Section, uint32_t Offset) const;
 
   LinkOptions Options;
   Diagnostics &Diag;

@@ -113,6 +113,11 @@ struct Symbol {
   bool isDefined() const { return Definition || LinkerDefined; }
 };
 
+// .init_array and .preinit_array sections, and their call order (lower
+// first).
+bool isConstructorTable(const InputSection &Section);
+uint32_t constructorPriority(const InputSection &Section);
+
 struct OutputSection {
   std::string Name;
   uint32_t Type = 0;

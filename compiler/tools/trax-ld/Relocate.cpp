@@ -95,10 +95,10 @@ void Linker::applyRelocations() {
         bool Debug =
             Out != Text.get() && Out != Rodata.get() && Out != Data.get();
         if (!Resolved && !Debug && Sym.Section && Sym.Section->Discarded) {
-          Diag.error(location(*Member, R.Offset) + ": relocation " +
-                     relocationName(R.Type) + " refers to '" + Sym.Name +
-                     "' in a discarded COMDAT section of " +
-                     Member->File->Name);
+          Diag.error(
+              location(*Member, R.Offset) + ": relocation " +
+              relocationName(R.Type) + " refers to '" + displayName(Sym.Name) +
+              "' in a discarded COMDAT section of " + Member->File->Name);
           continue;
         }
         if (!Resolved)
@@ -110,8 +110,8 @@ void Linker::applyRelocations() {
         uint32_t Word = support::endian::read32le(Field);
         auto Fail = [&](const Twine &Why) {
           Diag.error(location(*Member, R.Offset) + ": relocation " +
-                     relocationName(R.Type) + " against '" + Sym.Name + "' " +
-                     Why);
+                     relocationName(R.Type) + " against '" +
+                     displayName(Sym.Name) + "' " + Why);
         };
         switch (R.Type) {
         case R_TRAX_32:

@@ -101,7 +101,7 @@ void Linker::addGlobal(ObjectFile &Obj, InputSymbol &Sym) {
     G.Weak = false;
     return;
   }
-  Diag.error("duplicate symbol '" + Sym.Name + "': defined in " +
+  Diag.error("duplicate symbol '" + displayName(Sym.Name) + "': defined in " +
              G.Definer->Name + " and in " + Obj.Name);
 }
 

@@ -6,6 +6,9 @@
 
 #include "llvm/Support/FileSystem.h"
 
+#include <map>
+#include <tuple>
+
 using namespace traxld;
 
 int main(int argc, char **argv) {
@@ -27,6 +30,15 @@ int main(int argc, char **argv) {
       ->allow_extra_args(false);
   App.add_option("-l,--library", Libraries,
                  "links lib<name>.a from a -L directory")
+      ->allow_extra_args(false);
+  std::vector<std::string> Origins, Labels;
+  App.add_option("--reference-origin", Origins,
+                 "<symbol>=<text>: names <text> as where an undefined <symbol> "
+                 "is referenced from (trax-cc names the sources of its "
+                 "temporary object)")
+      ->allow_extra_args(false);
+  App.add_option("--input-label", Labels,
+                 "<file>=<text>: calls the input <file> <text> in messages")
       ->allow_extra_args(false);
   App.add_flag("--gc-sections", Options.GcSections,
                "removes sections not reachable from the entry point");
@@ -72,12 +84,34 @@ int main(int argc, char **argv) {
     Inputs.push_back(Found);
   }
 
+  // Both take <key>=<text>; the key is the part before the first '=' (symbol
+  // names and trax-cc's temporary paths contain none).
+  std::map<std::string, std::string> InputLabels;
+  for (auto [Values, Map, Flag] :
+       {std::tuple(&Origins, &Options.ReferenceOrigins, "--reference-origin"),
+        std::tuple(&Labels, &InputLabels, "--input-label")}) {
+    for (const std::string &Value : *Values) {
+      size_t Equals = Value.find('=');
+      if (Equals == std::string::npos || Equals == 0) {
+        llvm::errs() << "trax-ld: error: " << Flag << " '" << Value
+                     << "' is not <name>=<text>\n";
+        return 1;
+      }
+      (*Map)[Value.substr(0, Equals)] = Value.substr(Equals + 1);
+    }
+  }
+
   Diagnostics Diag;
   Linker Link(Options, Diag);
   for (const std::string &Path : Inputs) {
     InputGroup Group;
-    if (readInputFile(Path, Group, Diag))
-      Link.addInput(std::move(Group));
+    if (!readInputFile(Path, Group, Diag))
+      continue;
+    if (auto Label = InputLabels.find(Path);
+        Label != InputLabels.end() && !Group.IsArchive)
+      for (auto &Obj : Group.Objects)
+        Obj->Name = Label->second;
+    Link.addInput(std::move(Group));
   }
   if (Diag.errorCount())
     return 1;
