@@ -18,6 +18,7 @@
 #include "llvm/MC/TargetRegistry.h"
 #include "llvm/Object/ELFObjectFile.h"
 #include "llvm/Support/Format.h"
+#include "llvm/Support/MemoryBuffer.h"
 #include "llvm/Support/raw_ostream.h"
 #include "llvm/TargetParser/Triple.h"
 
@@ -38,6 +39,18 @@ const char *relocationName(uint32_t Type) {
   static const char *Names[] = {"R_TRAX_NONE", "R_TRAX_32",     "R_TRAX_HI20",
                                 "R_TRAX_LO12", "R_TRAX_BRANCH", "R_TRAX_JUMP"};
   return Type < std::size(Names) ? Names[Type] : "R_TRAX_<unknown>";
+}
+
+// Raw bitcode or the bitcode wrapper (llvm/Bitcode/BitcodeReader.h's two
+// magics), read from the first bytes only.
+bool isLLVMBitcode(const std::string &Path) {
+  ErrorOr<std::unique_ptr<MemoryBuffer>> Head =
+      MemoryBuffer::getFileSlice(Path, 4, 0);
+  if (!Head || (*Head)->getBufferSize() < 4)
+    return false;
+  StringRef Magic = (*Head)->getBuffer();
+  return Magic == StringRef("BC\xC0\xDE", 4) ||
+         Magic == StringRef("\xDE\xC0\x17\x0B", 4);
 }
 
 struct Options {
@@ -501,6 +514,15 @@ int main(int argc, char **argv) {
   }
   bool Ok = true;
   for (const std::string &Path : Inputs) {
+    // `trax-cc -c` writes LLVM bitcode (whole-program optimisation happens at
+    // the link), which LLVM's object reader would call "not a valid object".
+    if (isLLVMBitcode(Path)) {
+      errs() << "trax-objdump: error: " << Path
+             << ": LLVM bitcode object from trax-cc -c; link it with trax-cc, "
+                "or use trax-cc -S for assembly\n";
+      Ok = false;
+      continue;
+    }
     Expected<OwningBinary<ObjectFile>> BinaryOrErr =
         ObjectFile::createObjectFile(Path);
     if (!BinaryOrErr) {
