@@ -17,7 +17,7 @@ extern "C" [[gnu::weak]] void __traxrt_run_atexit();
 
 extern "C" [[noreturn]] void _start() {
   for (const Constructor *c = __init_array_start; c != __init_array_end; ++c)
-    ;
+    (*c)();
   trax_main();
   if (__traxrt_run_atexit)
     __traxrt_run_atexit();
