@@ -691,9 +691,22 @@ private:
     return types_.holdsAny(e->getType());
   }
 
-  bool anyOperandHoldsDouble(llvm::iterator_range<Stmt::child_iterator> kids) {
-    for (Stmt *kid : kids)
-      if (auto *e = dyn_cast_or_null<Expr>(kid); e && operandHoldsDouble(e))
+  // Whether the arguments choose which function a call runs: a template, or
+  // a name with several overloads.
+  bool choosesByArguments(const CallExpr *call, const NamedDecl *named) const {
+    const FunctionDecl *callee = call->getDirectCallee();
+    if (callee->isTemplateInstantiation() || callee->getPrimaryTemplate())
+      return true;
+    if (const auto *ref =
+            dyn_cast<DeclRefExpr>(call->getCallee()->IgnoreParenImpCasts()))
+      named = ref->getFoundDecl();
+    int versions = 0;
+    for (const NamedDecl *candidate :
+         named->getDeclContext()->getRedeclContext()->lookup(
+             callee->getDeclName()))
+      if (isa<FunctionDecl, FunctionTemplateDecl>(
+              candidate->getUnderlyingDecl()) &&
+          ++versions > 1)
         return true;
     return false;
   }
@@ -756,17 +769,22 @@ private:
     if (!reportable(found))
       return;
     if (auto *call = dyn_cast<CallExpr>(e)) {
-      explained = llvm::any_of(call->arguments(), [&](const Expr *a) {
-        return operandHoldsDouble(a);
-      });
+      // From the object (`dv.length()`), or an argument chose the double
+      // version of an overloaded or template function (std::sqrt(2.0),
+      // glm::dot on dvec3s). A function with one version returns its double
+      // whatever it is given: C's sqrt(2.0) is the call's error and the
+      // literal's.
       if (auto *member = dyn_cast<CXXMemberCallExpr>(call))
-        explained = explained ||
-                    operandHoldsDouble(member->getImplicitObjectArgument());
+        explained = operandHoldsDouble(member->getImplicitObjectArgument());
+      if (!explained && choosesByArguments(call, named))
+        explained = llvm::any_of(call->arguments(), [&](const Expr *a) {
+          return operandHoldsDouble(a);
+        });
     } else if (auto *member = dyn_cast<MemberExpr>(e)) {
       explained = operandHoldsDouble(member->getBase());
-    } else {
-      explained = anyOperandHoldsDouble(e->children());
     }
+    // A temporary's type is written here (glm::dvec3(1.0)): always its own
+    // error, whatever its arguments are.
     if (explained || insideReported(loc))
       return;
     if (kind == Call)

@@ -99,10 +99,13 @@ float user(const mini::vec3 &f) {
   float z = mini::Box<double>{}.value; // the temporary, not its template argument
   // EXPR: diag-double-templates.cpp:[[@LINE-1]]:13: error: this temporary has type 'mini::Box<double>'
   float k = mini::length(u) + t.x + t3.y; // u, t, t3 are reported where they got the double
+  float w = mini::length(mini::dvec3(2.0)); // the written type and the literal: two mistakes
+  // EXPR: diag-double-templates.cpp:[[@LINE-1]]:26: error: this temporary has type 'mini::dvec3'
+  // EXPR: diag-double-templates.cpp:[[@LINE-2]]:38: error: double-precision literal
   auto scale = [](float x) -> double { return x; };
   // EXPR: diag-double-templates.cpp:[[@LINE-1]]:31: error: return type of 'lambda' has type 'double'
   float none = mini::dotOfUnits() + mini::length(f * 2.0f); // floats only
-  return l + q + z + k + (float)scale(1.0f) + none;
+  return l + q + z + k + w + (float)scale(1.0f) + none;
 }
 #endif
 
