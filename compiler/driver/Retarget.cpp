@@ -65,8 +65,11 @@ void annotateOperation(llvm::Function &f, Effect effect) {
     f.addFnAttr(llvm::Attribute::NoSync);
     break;
   case Effect::PrintArgs:
+    // Reads any memory: a %s string is reached through a word of the argument
+    // array, not through a pointer argument, so argmem would let the
+    // optimiser drop the stores that fill a local buffer before it is printed.
     f.setMemoryEffects(MemoryEffects::inaccessibleMemOnly() |
-                       MemoryEffects::argMemOnly(ModRefInfo::Ref));
+                       MemoryEffects::readOnly());
     f.addFnAttr(llvm::Attribute::WillReturn);
     f.addFnAttr(llvm::Attribute::NoSync);
     break;
