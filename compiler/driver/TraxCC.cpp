@@ -3,10 +3,15 @@
 // and optimised with the TRaX TargetMachine, then code generation and trax-ld.
 // See docs/driver.md.
 #include "Backend.h"
+#include "DependencyFile.h"
 #include "FrontEnd.h"
 #include "HostBuild.h"
+#include "InvocationCapture.h"
+#include "LLVMOptions.h"
 #include "Optimize.h"
 #include "Options.h"
+#include "Preprocess.h"
+#include "ReferenceOrigins.h"
 #include "Retarget.h"
 #include "SlotMask.h"
 #include "Toolchain.h"
@@ -26,7 +31,9 @@
 #include <llvm/Support/raw_ostream.h>
 #include <llvm/Transforms/Utils/Cloning.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <optional>
 
 using namespace trax::driver;
 
@@ -36,6 +43,44 @@ bool isSource(llvm::StringRef path) {
   llvm::StringRef ext = llvm::sys::path::extension(path);
   return ext == ".cpp" || ext == ".cc" || ext == ".cxx" || ext == ".C" ||
          ext == ".c" || ext == ".c++" || path == "-";
+}
+
+// A source by its extension, or by the -x language in force before it.
+bool isSourceInput(const Options &options, size_t index) {
+  return !options.inputLanguages[index].empty() ||
+         isSource(options.inputs[index]);
+}
+
+std::vector<size_t> sourceInputs(const Options &options) {
+  std::vector<size_t> sources;
+  for (size_t i = 0; i < options.inputs.size(); ++i)
+    if (isSourceInput(options, i))
+      sources.push_back(i);
+  return sources;
+}
+
+// The options the front end gets for input `index`: its -x language (and a
+// standard that fits it: clang refuses -std=c++20 for C and C17 for C++) and
+// its dependency file.
+Options sourceOptions(const Options &options, size_t index,
+                      DependencyFiles &dependencies) {
+  Options o = options;
+  std::string language = options.inputLanguages[index];
+  // clang -E reads standard input as C when no -x says otherwise.
+  if (language.empty() && options.inputs[index] == "-" &&
+      options.stage == Stage::Preprocess)
+    language = "c";
+  if (!language.empty()) {
+    bool cxxStandard = llvm::StringRef(options.standard).contains("++");
+    o.frontEndArgs.insert(o.frontEndArgs.begin(), {"-x", language});
+    // After FrontEnd.cpp's own -std=, which follows the file's extension.
+    o.frontEndArgs.push_back(language == "c" && cxxStandard
+                                 ? std::string("-std=c17")
+                                 : "-std=" + options.standard);
+  }
+  for (std::string &a : dependencies.frontEndArgs(index))
+    o.frontEndArgs.push_back(std::move(a));
+  return o;
 }
 
 bool isBitcodeFile(const std::string &path) {
@@ -80,9 +125,22 @@ bool verify(const llvm::Module &module, const std::string &what) {
   return true;
 }
 
+// The runtime as TRaX ELF objects (runtime/CMakeLists.txt), beside the runtime
+// bitcode: the start-up code and library functions of programs linked from
+// objects (`trax-cc -S x.cpp; trax-as x.s -o x.o; trax-cc x.o`).
+std::string runtimeArchive(const Toolchain &toolchain) {
+  return std::string(llvm::sys::path::parent_path(toolchain.runtimeBitcode)) +
+         "/libtrax_rt.a";
+}
+
+// `extraArgs` go before the inputs (trax-ld's --input-label and
+// --reference-origin for trax-cc's own object); `needsRuntime` adds
+// libtrax_rt.a after them.
 int runLinker(const Options &options, const Toolchain &toolchain,
               const std::vector<std::string> &objects,
-              const std::string &output) {
+              const std::string &output,
+              const std::vector<std::string> &extraArgs = {},
+              bool needsRuntime = true) {
   std::string linker = toolchain.binDir + "/trax-ld";
   if (!llvm::sys::fs::exists(linker)) {
     llvm::errs() << "trax-cc: error: the linker '" << linker
@@ -90,7 +148,20 @@ int runLinker(const Options &options, const Toolchain &toolchain,
     return 1;
   }
   std::vector<std::string> args = {linker, "-o", output};
+  args.insert(args.end(), extraArgs.begin(), extraArgs.end());
   args.insert(args.end(), objects.begin(), objects.end());
+  // A whole program has its start-up code and runtime already; ELF objects
+  // (from trax-as) need them. The archive's definitions are weak, so an object
+  // with its own (the assembly of a whole program) does not clash.
+  if (needsRuntime) {
+    std::string archive = runtimeArchive(toolchain);
+    if (!llvm::sys::fs::exists(archive)) {
+      llvm::errs() << "trax-cc: error: the runtime archive '" << archive
+                   << "' does not exist (build target trax_runtime_archive)\n";
+      return 1;
+    }
+    args.push_back(archive);
+  }
   for (const std::string &a : options.linkArgs)
     args.push_back(a);
   if (options.verbose) {
@@ -112,7 +183,8 @@ int runLinker(const Options &options, const Toolchain &toolchain,
 class Compilation {
 public:
   Compilation(const Options &options, const Toolchain &toolchain)
-      : options_(options), toolchain_(toolchain) {}
+      : options_(options), toolchain_(toolchain),
+        dependencies_(options, sourceInputs(options)) {}
 
   int run() {
     bool traxMainReported = false;
@@ -120,7 +192,8 @@ public:
     std::vector<std::string> names;
     std::vector<std::string> objects; // ELF objects for trax-ld (from trax-as)
     int status = 0;
-    for (const std::string &input : options_.inputs) {
+    for (size_t index = 0; index < options_.inputs.size(); ++index) {
+      const std::string &input = options_.inputs[index];
       std::unique_ptr<llvm::Module> module;
       if (input != "-" && !llvm::sys::fs::exists(input)) {
         llvm::errs() << "trax-cc: error: no such file or directory: '" << input
@@ -128,11 +201,26 @@ public:
         status = 1;
         continue;
       }
-      if (isSource(input)) {
+      if (isSourceInput(options_, index)) {
+        if (options_.stage == Stage::Preprocess) {
+          status |= preprocessSource(index);
+          continue;
+        }
         SourceFacts facts;
         bool syntaxOnly = options_.stage == Stage::SyntaxOnly;
-        module = compileSource(options_, toolchain_, input, context_, facts,
+        Options sourceOpts = sourceOptions(options_, index, dependencies_);
+        bool keepTemps = options_.saveTemps != SaveTemps::None;
+        if (keepTemps)
+          appendAll(sourceOpts.frontEndArgs, invocationCaptureArgs(false));
+        module = compileSource(sourceOpts, toolchain_, input, context_, facts,
                                syntaxOnly);
+        if (keepTemps) {
+          std::unique_ptr<CapturedInvocation> captured =
+              takeCapturedInvocation();
+          if (captured &&
+              !preprocess(*captured, options_, tempName(input, "ii"), false))
+            status = 1;
+        }
         if (facts.hadErrors) {
           status = 1;
           if (options_.stage == Stage::Link && options_.inputs.size() == 1 &&
@@ -142,10 +230,9 @@ public:
         }
         if (syntaxOnly)
           continue;
-      } else if (!llvm::sys::fs::exists(input)) {
-        llvm::errs() << "trax-cc: error: no such file or directory: '" << input
-                     << "'\n";
-        status = 1;
+      } else if (options_.stage == Stage::Preprocess) {
+        llvm::errs() << "trax-cc: warning: " << input
+                     << ": not a source, unused with -E\n";
         continue;
       } else if (isBitcodeFile(input) ||
                  llvm::sys::path::extension(input) == ".ll") {
@@ -175,13 +262,19 @@ public:
       retargetToTrax(*module);
       if (!verify(*module, input))
         return 1;
+      if (options_.saveTemps != SaveTemps::None &&
+          isSourceInput(options_, index))
+        saveTemp(*module, tempName(input, "bc"));
       if (options_.stage == Stage::Link) {
+        origins_.addUnit(*module, input);
         modules.push_back(std::move(module));
         names.push_back(input);
       } else if (int rc = compileAlone(*module, input)) {
         status = rc;
       }
     }
+    if (!status && !dependencies_.finish())
+      status = 1;
     if (status || options_.stage != Stage::Link)
       return status;
     if (modules.empty()) {
@@ -200,9 +293,61 @@ private:
     return options_.output.empty() ? fallback : options_.output;
   }
 
+  static void appendAll(std::vector<std::string> &to,
+                        std::vector<std::string> from) {
+    for (std::string &a : from)
+      to.push_back(std::move(a));
+  }
+
+  // -E: the TRaX front end is run (silently) only to learn its invocation,
+  // then clang's preprocessor alone writes the text.
+  int preprocessSource(size_t index) {
+    const std::string &input = options_.inputs[index];
+    Options sourceOpts = sourceOptions(options_, index, dependencies_);
+    appendAll(sourceOpts.frontEndArgs, invocationCaptureArgs(true));
+    SourceFacts facts;
+    compileSource(sourceOpts, toolchain_, input, context_, facts,
+                  /*syntaxOnly=*/true);
+    std::unique_ptr<CapturedInvocation> captured = takeCapturedInvocation();
+    if (!captured)
+      return 1; // the front end reported why it did not start
+    return preprocess(*captured, options_, outputName("-"),
+                      options_.dependencies.enabled)
+               ? 0
+               : 1;
+  }
+
+  // -save-temps: <name>.<ext> in the current directory, or with =obj in -o's.
+  std::string tempName(const std::string &path, const char *ext) const {
+    llvm::SmallString<128> name;
+    if (options_.saveTemps == SaveTemps::Obj && !options_.output.empty())
+      name = llvm::sys::path::parent_path(options_.output);
+    llvm::sys::path::append(name, llvm::sys::path::filename(path));
+    if (llvm::StringRef(ext).contains("lto"))
+      name += std::string(".") + ext; // a.out -> a.out.lto.o
+    else
+      llvm::sys::path::replace_extension(name, ext);
+    return std::string(name);
+  }
+
+  // A kept file never replaces an output or an input of the same name (-c
+  // -emit-llvm writes <input>.bc itself).
+  void saveTemp(const llvm::Module &module, const std::string &path) {
+    if (path == outputName("a.out") ||
+        std::find(options_.inputs.begin(), options_.inputs.end(), path) !=
+            options_.inputs.end())
+      return;
+    writeIR(module, path, false);
+  }
+
   llvm::TargetMachine *targetMachine(bool required) {
     if (!machine_ && !machineError_.size()) {
       machine_ = createTraxTargetMachine(options_, toolchain_, machineError_);
+      // A unit compiled alone (-S) lists its constructors in .init_array,
+      // which libtrax_rt.a's start-up code runs, as clang and llc do (LLVM's
+      // default, .ctors, is run backwards by crt code TRaX does not have).
+      if (machine_)
+        machine_->Options.UseInitArray = true;
     }
     if (!machine_ && required)
       llvm::errs() << "trax-cc: error: " << machineError_
@@ -271,14 +416,33 @@ private:
                  ? 0
                  : 1;
 
+    bool keepTemps = options_.saveTemps != SaveTemps::None;
+    std::string error;
+    if (keepTemps) {
+      saveTemp(*program, tempName(output, "lto.bc"));
+      // Code generation changes the module: the assembly comes from a copy.
+      std::unique_ptr<llvm::Module> copy = llvm::CloneModule(*program);
+      if (!emitMachineCode(*copy, *machine, true, tempName(output, "lto.s"),
+                           error)) {
+        llvm::errs() << "trax-cc: error: " << error << "\n";
+        return 1;
+      }
+    }
     llvm::SmallString<128> object;
-    if (auto ec = llvm::sys::fs::createTemporaryFile("trax-cc", "o", object)) {
+    std::optional<llvm::FileRemover> removeObject;
+    if (keepTemps) {
+      object = tempName(output, "lto.o");
+    } else if (auto ec =
+                   llvm::sys::fs::createTemporaryFile("trax-cc", "o", object)) {
       llvm::errs() << "trax-cc: error: cannot create a temporary file: "
                    << ec.message() << "\n";
       return 1;
+    } else {
+      removeObject.emplace(object);
     }
-    llvm::FileRemover removeObject(object);
-    std::string error;
+    // trax-ld's messages name the sources, not the temporary object.
+    std::vector<std::string> labels =
+        origins_.linkerArgs(*program, std::string(object));
     if (!emitMachineCode(*program, *machine, false, std::string(object),
                          error)) {
       llvm::errs() << "trax-cc: error: " << error << "\n";
@@ -286,7 +450,8 @@ private:
     }
     std::vector<std::string> inputs = {std::string(object)};
     inputs.insert(inputs.end(), objects.begin(), objects.end());
-    return runLinker(options_, toolchain_, inputs, output);
+    return runLinker(options_, toolchain_, inputs, output, labels,
+                     /*needsRuntime=*/!objects.empty());
   }
 
   // At -O0 the header addresses are not folded to constants (they pass through
@@ -309,10 +474,67 @@ private:
 
   const Options &options_;
   const Toolchain &toolchain_;
+  DependencyFiles dependencies_;
+  ReferenceOrigins origins_;
   llvm::LLVMContext context_;
   std::unique_ptr<llvm::TargetMachine> machine_;
   std::string machineError_;
 };
+
+// --host: HostBuild.cpp's build, with what it does not do itself. The
+// dependency file comes from a front-end pass of its own over the sources as a
+// TRaX build sees them (the same user headers). -save-temps and -mllvm concern
+// the TRaX pipeline only and are ignored.
+int buildHost(const Options &options, const Toolchain &toolchain) {
+  if (options.stage == Stage::Preprocess) {
+    llvm::errs() << "trax-cc: error: -E preprocesses for TRaX; it cannot be "
+                    "combined with --host\n";
+    return 1;
+  }
+  if (std::find(options.inputs.begin(), options.inputs.end(), "-") !=
+      options.inputs.end()) {
+    llvm::errs() << "trax-cc: error: --host reads its sources twice (the TRaX "
+                    "check, then the host compile): give a file, not standard "
+                    "input\n";
+    return 1;
+  }
+  if (options.dependencies.enabled) {
+    std::vector<size_t> sources = sourceInputs(options);
+    DependencyFiles dependencies(options, sources);
+    llvm::LLVMContext context;
+    for (size_t index : sources) {
+      SourceFacts facts;
+      compileSource(sourceOptions(options, index, dependencies), toolchain,
+                    options.inputs[index], context, facts,
+                    /*syntaxOnly=*/true);
+      if (facts.hadErrors)
+        return 1;
+    }
+    if (!dependencies.finish())
+      return 1;
+  }
+  // One language for every input: the host compile takes them in one list.
+  Options host = options;
+  std::string language = options.inputLanguages.empty()
+                             ? std::string()
+                             : options.inputLanguages.front();
+  for (const std::string &l : options.inputLanguages)
+    if (l != language) {
+      llvm::errs() << "trax-cc: error: --host takes one -x language for all "
+                      "its inputs\n";
+      return 1;
+    }
+  if (language == "c") {
+    llvm::errs() << "trax-cc: error: --host compiles C++; -x c is for TRaX "
+                    "builds\n";
+    return 1;
+  }
+  if (!language.empty()) {
+    host.frontEndArgs.insert(host.frontEndArgs.begin(), {"-x", language});
+    host.frontEndArgs.push_back("-std=" + options.standard);
+  }
+  return buildForHost(host, toolchain);
+}
 
 } // namespace
 
@@ -324,7 +546,9 @@ int main(int argc, char **argv) {
     return exitCode;
   Toolchain toolchain = findToolchain(argv[0]);
   if (options->host)
-    return buildForHost(*options, toolchain);
+    return buildHost(*options, toolchain);
+  if (!applyLLVMOptions(options->llvmArgs, toolchain))
+    return 1;
   Compilation compilation(*options, toolchain);
   return compilation.run();
 }

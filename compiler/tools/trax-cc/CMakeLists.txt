@@ -17,7 +17,14 @@ add_executable(trax-cc
   ${driver_dir}/SlotMask.cpp
   ${driver_dir}/Backend.cpp
   ${driver_dir}/AsmLocations.cpp
-  ${driver_dir}/HostBuild.cpp)
+  ${driver_dir}/HostBuild.cpp
+  # Build integration (issue 15 item 5): -MD & co, -E, -save-temps, -mllvm, link
+  # errors that name the sources.
+  ${driver_dir}/DependencyFile.cpp
+  ${driver_dir}/InvocationCapture.cpp
+  ${driver_dir}/Preprocess.cpp
+  ${driver_dir}/LLVMOptions.cpp
+  ${driver_dir}/ReferenceOrigins.cpp)
 target_include_directories(trax-cc PRIVATE ${driver_dir} ${CMAKE_SOURCE_DIR}/runtime/include)
 target_include_directories(trax-cc SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 separate_arguments(trax_cc_llvm_defs NATIVE_COMMAND ${LLVM_DEFINITIONS})
