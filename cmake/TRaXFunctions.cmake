@@ -7,7 +7,8 @@
 # ${CMAKE_CURRENT_BINARY_DIR}/bin) and, with HOST, <dir>/<name>-host (target <name>-host),
 # which takes trax-sim's options (--width, --height, -o, scene options) and writes the same
 # image. NO_TRAX skips the TRaX build (e.g. while no backend is built). The target property
-# TRAX_OUTPUT holds the path.
+# TRAX_OUTPUT holds the path. Both rebuild when a source or a header they include changes
+# (trax-cc -MD writes <output>.d; CMake's DEPFILE, Ninja and Makefile generators).
 #
 # Uses TRAX_CC (the trax-cc executable) and TRAX_CC_DEPENDS (targets/files to depend on).
 function(trax_add_executable name)
@@ -30,11 +31,15 @@ function(trax_add_executable name)
   endforeach()
   set(depends ${sources} ${TRAX_CC_DEPENDS} ${ARG_DEPENDS})
 
+  # trax-cc writes the headers each build read into <output>.d (-MD, system headers
+  # included so that a new toolchain's headers rebuild too); Ninja and Makefiles then
+  # rebuild when one changes (DEPFILE).
   if(NOT ARG_NO_TRAX)
     set(out ${ARG_OUTPUT_DIRECTORY}/${name})
     add_custom_command(OUTPUT ${out}
-      COMMAND ${TRAX_CC} ${ARG_OPTIONS} ${sources} -o ${out}
+      COMMAND ${TRAX_CC} ${ARG_OPTIONS} ${sources} -o ${out} -MD -MF ${out}.d
       DEPENDS ${depends}
+      DEPFILE ${out}.d
       COMMENT "trax-cc: ${name}"
       COMMAND_EXPAND_LISTS VERBATIM)
     add_custom_target(${name} ALL DEPENDS ${out})
@@ -43,8 +48,9 @@ function(trax_add_executable name)
   if(ARG_HOST)
     set(host ${ARG_OUTPUT_DIRECTORY}/${name}-host)
     add_custom_command(OUTPUT ${host}
-      COMMAND ${TRAX_CC} --host ${ARG_OPTIONS} ${sources} -o ${host}
+      COMMAND ${TRAX_CC} --host ${ARG_OPTIONS} ${sources} -o ${host} -MD -MF ${host}.d
       DEPENDS ${depends}
+      DEPFILE ${host}.d
       COMMENT "trax-cc --host: ${name}-host"
       COMMAND_EXPAND_LISTS VERBATIM)
     add_custom_target(${name}-host ALL DEPENDS ${host})
