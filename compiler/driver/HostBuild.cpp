@@ -1,6 +1,7 @@
 #include "HostBuild.h"
 
 #include "FrontEnd.h"
+#include "HostGlobals.h"
 #include "MathCalls.h"
 #include "Toolchain.h"
 
@@ -99,6 +100,8 @@ bool prepareHostModule(const std::string &bitcode, llvm::LLVMContext &context) {
     atexit->setName("trax_host_atexit");
     ++changes;
   }
+  // Each TRaX thread has its own globals and runs the constructors.
+  changes += giveEachThreadItsGlobals(*module);
   if (changes == 0)
     return true;
   std::error_code ec;

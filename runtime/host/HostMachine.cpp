@@ -41,6 +41,14 @@ struct ThreadState {
 
 thread_local ThreadState *self = nullptr;
 
+// The global constructors of the program's translation units, which trax-cc
+// --host moves here (compiler/driver/HostGlobals.cpp) so that every TRaX
+// thread runs them for its own (thread_local) globals.
+std::vector<void (*)()> &threadInitFunctions() {
+  static std::vector<void (*)()> functions;
+  return functions;
+}
+
 struct Machine {
   MachineOptions options;
   std::vector<std::unique_ptr<ThreadState>> threads;
@@ -239,6 +247,8 @@ void runThreads(const MachineOptions &options, void (*entry)()) {
   for (int i = 0; i < count; ++i) {
     workers.emplace_back([&m, i, entry] {
       self = m.threads[i].get();
+      for (void (*init)() : threadInitFunctions())
+        init(); // this thread's copy of the globals, as on TRaX
       entry();
       while (!self->exitFunctions.empty()) {
         void (*f)() = self->exitFunctions.back();
@@ -257,6 +267,10 @@ void runThreads(const MachineOptions &options, void (*entry)()) {
 }
 
 } // namespace trax::host
+
+extern "C" void trax_host_register_thread_init(void (*function)()) {
+  trax::host::threadInitFunctions().push_back(function);
+}
 
 // atexit of --host programs: inside a TRaX thread, the thread's own list;
 // outside one (a namespace-scope object's constructor before trax_main), the

@@ -25,7 +25,7 @@
 // The enum attributes come first; the next one is a string attribute ("...").
 // CHECK-DAG: attributes #[[PURE]] = { nosync nounwind willreturn memory(none) "
 // CHECK-DAG: attributes #[[PRIVATE]] = { nosync nounwind willreturn memory(inaccessiblemem: readwrite) "
-// CHECK-DAG: attributes #[[PRINT]] = { nosync nounwind willreturn memory(argmem: read, inaccessiblemem: readwrite) "
+// CHECK-DAG: attributes #[[PRINT]] = { nosync nounwind willreturn memory(read, inaccessiblemem: readwrite) "
 // CHECK-DAG: attributes #[[SYNC]] = { nounwind "
 // CHECK-DAG: attributes #[[HALT]] = { noreturn nounwind memory(inaccessiblemem: readwrite) "
 
