@@ -3,13 +3,14 @@
 #include "AsmLocations.h"
 
 #include <clang/Basic/SourceManager.h>
-#include <llvm/ADT/DenseSet.h>
+#include <llvm/ADT/DenseMap.h>
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/InstIterator.h>
 #include <llvm/IR/Metadata.h>
 #include <llvm/Support/xxhash.h>
 
 #include <limits>
+#include <unordered_set>
 
 namespace trax::driver {
 
@@ -94,7 +95,7 @@ private:
   const clang::SourceManager &sources_;
   llvm::Type *int64_;
   llvm::Type *int32_;
-  llvm::DenseSet<uint64_t> recorded_;
+  std::unordered_set<uint64_t> recorded_;
 };
 
 } // namespace
@@ -116,8 +117,9 @@ void recordAsmLocations(llvm::Module &module,
     }
 }
 
-llvm::DenseMap<uint64_t, AsmLocation> asmLocations(const llvm::Module &module) {
-  llvm::DenseMap<uint64_t, AsmLocation> locations;
+std::unordered_map<uint64_t, AsmLocation>
+asmLocations(const llvm::Module &module) {
+  std::unordered_map<uint64_t, AsmLocation> locations;
   const llvm::NamedMDNode *table = module.getNamedMetadata(tableName);
   if (!table)
     return locations;

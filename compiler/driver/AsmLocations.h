@@ -9,11 +9,11 @@
 // the backend's diagnostic handler looks the cookies up.
 #pragma once
 
-#include <llvm/ADT/DenseMap.h>
 #include <llvm/IR/Module.h>
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 
 namespace clang {
 class SourceManager;
@@ -32,7 +32,10 @@ struct AsmLocation {
 void recordAsmLocations(llvm::Module &module,
                         const clang::SourceManager &sources);
 
-// The locations recorded in `module` (also after linking), by cookie.
-llvm::DenseMap<uint64_t, AsmLocation> asmLocations(const llvm::Module &module);
+// The locations recorded in `module` (also after linking), by cookie. (Not a
+// DenseMap: a cookie from hand-written IR may be any 64-bit value, its reserved
+// keys too.)
+std::unordered_map<uint64_t, AsmLocation>
+asmLocations(const llvm::Module &module);
 
 } // namespace trax::driver

@@ -81,7 +81,8 @@ public:
 private:
   std::optional<AsmLocation> locationOf(uint64_t cookie,
                                         const llvm::Instruction *origin) const {
-    if (auto found = locations_.find(cookie); cookie && found != locations_.end())
+    if (auto found = locations_.find(cookie);
+        cookie && found != locations_.end())
       return found->second;
     if (origin && origin->getDebugLoc())
       return AsmLocation{origin->getDebugLoc()->getFilename().str(),
@@ -133,7 +134,8 @@ private:
   static void reportOther(const llvm::DiagnosticInfo &info) {
     std::string message;
     std::optional<AsmLocation> location;
-    if (const auto *d = llvm::dyn_cast<llvm::DiagnosticInfoUnsupported>(&info)) {
+    if (const auto *d =
+            llvm::dyn_cast<llvm::DiagnosticInfoUnsupported>(&info)) {
       message = "in function '" + llvm::demangle(d->getFunction().getName()) +
                 "': " + d->getMessage().str();
       if (d->isLocationAvailable()) {
@@ -150,7 +152,7 @@ private:
     report(llvm::DS_Error, location, message);
   }
 
-  llvm::DenseMap<uint64_t, AsmLocation> locations_;
+  std::unordered_map<uint64_t, AsmLocation> locations_;
   unsigned errors_ = 0;
 };
 } // namespace
