@@ -7,3 +7,33 @@
 #undef __riscv_flen
 #include_next <math.h>
 #pragma pop_macro("__riscv_flen")
+
+// The BSD/XSI constants course code uses (M_PI ...), whatever the language
+// mode (picolibc hides them under -std=c++20), and as float constants: TRaX has
+// no double, so the C libraries' double M_PI could only be an error here.
+#undef M_E
+#undef M_LOG2E
+#undef M_LOG10E
+#undef M_LN2
+#undef M_LN10
+#undef M_PI
+#undef M_PI_2
+#undef M_PI_4
+#undef M_1_PI
+#undef M_2_PI
+#undef M_2_SQRTPI
+#undef M_SQRT2
+#undef M_SQRT1_2
+#define M_E 2.7182818284590452354f
+#define M_LOG2E 1.4426950408889634074f
+#define M_LOG10E 0.43429448190325182765f
+#define M_LN2 0.69314718055994530942f
+#define M_LN10 2.30258509299404568402f
+#define M_PI 3.14159265358979323846f
+#define M_PI_2 1.57079632679489661923f
+#define M_PI_4 0.78539816339744830962f
+#define M_1_PI 0.31830988618379067154f
+#define M_2_PI 0.63661977236758134308f
+#define M_2_SQRTPI 1.12837916709551257390f
+#define M_SQRT2 1.41421356237309504880f
+#define M_SQRT1_2 0.70710678118654752440f

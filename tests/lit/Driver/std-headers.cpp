@@ -105,6 +105,10 @@ void trax_main() {
   printf("hypot %f atan2 %f fmod %f isnan %d\n", std::hypot(3.0f, 4.0f), atan2f(1.0f, 1.0f),
          std::fmod(7.5f, 2.0f), static_cast<int>(std::isnan(x)));
   // CHECK-NEXT: hypot 5.000000 atan2 0.785398 fmod 1.500000 isnan 0
+  // M_PI & co are there in C++20 too, as floats (TRaX has no double).
+  float turn = 2 * M_PI;
+  printf("turn %f sqrt2 %f\n", turn, M_SQRT2);
+  // CHECK-NEXT: turn 6.283185 sqrt2 1.414214
   // <limits>, <climits>, <cfloat>, <cstdint>, <bit>, <type_traits>, <concepts>
   printf("limits %d %d %e %u %d %d\n", std::numeric_limits<int>::max(), INT_MIN, FLT_MAX,
          static_cast<unsigned>(UINT32_MAX), std::popcount(0xf0u), twice(21));
