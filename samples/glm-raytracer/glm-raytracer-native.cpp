@@ -105,8 +105,8 @@ public:
   }
 
   Color albedo(const Point &p) const override {
-    int check = static_cast<int>(std::floor(p.x)) +
-                static_cast<int>(std::floor(p.z));
+    int check =
+        static_cast<int>(std::floor(p.x)) + static_cast<int>(std::floor(p.z));
     return (check & 1) ? material_.color * 0.35f : material_.color;
   }
 
@@ -260,8 +260,7 @@ void trax_main() {
                {Color(0.9f, 0.9f, 0.85f), 0.0f});
   Sphere mirrorBall(Point(-0.7f, 0.0f, 0.0f), 1.0f,
                     {Color(0.9f, 0.3f, 0.25f), 0.4f});
-  Sphere small(Point(1.3f, -0.6f, 1.2f), 0.4f,
-               {Color(0.2f, 0.4f, 0.9f), 0.0f});
+  Sphere small(Point(1.3f, -0.6f, 1.2f), 0.4f, {Color(0.2f, 0.4f, 0.9f), 0.0f});
   // A tetrahedron to the right.
   Point apex(1.6f, 0.6f, -0.6f);
   Point b0(0.9f, -1.0f, -0.1f), b1(2.4f, -1.0f, 0.0f), b2(1.6f, -1.0f, -1.5f);
@@ -287,10 +286,15 @@ void trax_main() {
   for (int pixel = atomicinc(0); pixel < width * height; pixel = atomicinc(0)) {
     int x = pixel % width;
     int y = pixel / width;
-    float u = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) - 1.0f;
-    float v = 2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(height) - 1.0f;
+    float u =
+        2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) -
+        1.0f;
+    float v =
+        2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(height) -
+        1.0f;
     Color c = trace(scene, camera.generateRay(u, v), 0);
-    image.set(x, y, Color(trax::clamp(c.r, 0.0f, 1.0f), trax::clamp(c.g, 0.0f, 1.0f),
-                          trax::clamp(c.b, 0.0f, 1.0f)));
+    image.set(x, y,
+              Color(trax::clamp(c.r, 0.0f, 1.0f), trax::clamp(c.g, 0.0f, 1.0f),
+                    trax::clamp(c.b, 0.0f, 1.0f)));
   }
 }

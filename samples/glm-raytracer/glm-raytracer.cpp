@@ -109,8 +109,8 @@ public:
   }
 
   glm::vec3 albedo(const glm::vec3 &p) const override {
-    int check = static_cast<int>(std::floor(p.x)) +
-                static_cast<int>(std::floor(p.z));
+    int check =
+        static_cast<int>(std::floor(p.x)) + static_cast<int>(std::floor(p.z));
     return (check & 1) ? material_.color * 0.35f : material_.color;
   }
 
@@ -169,7 +169,8 @@ public:
 
   // u, v in [-1, 1], v = -1 at the bottom of the image.
   Ray generateRay(float u, float v) const {
-    glm::vec3 dir = forward_ + (u * halfWidth_) * right_ + (v * halfHeight_) * up_;
+    glm::vec3 dir =
+        forward_ + (u * halfWidth_) * right_ + (v * halfHeight_) * up_;
     return {eye_, glm::normalize(dir)};
   }
 
@@ -229,7 +230,8 @@ glm::vec3 trace(const Scene &scene, const Ray &ray, int depth) {
     if (!hitScene(scene, shadowRay, 0.0f, distance, blocker)) {
       glm::vec3 h = glm::normalize(l - ray.direction);
       float specular = std::pow(std::max(glm::dot(n, h), 0.0f), 32.0f);
-      color += scene.lightColor * (albedo * diffuse + glm::vec3(0.5f * specular));
+      color +=
+          scene.lightColor * (albedo * diffuse + glm::vec3(0.5f * specular));
     }
   }
 
@@ -256,7 +258,8 @@ void trax_main() {
                {glm::vec3(0.2f, 0.4f, 0.9f), 0.0f});
   // A tetrahedron to the right.
   glm::vec3 apex(1.6f, 0.6f, -0.6f);
-  glm::vec3 b0(0.9f, -1.0f, -0.1f), b1(2.4f, -1.0f, 0.0f), b2(1.6f, -1.0f, -1.5f);
+  glm::vec3 b0(0.9f, -1.0f, -0.1f), b1(2.4f, -1.0f, 0.0f),
+      b2(1.6f, -1.0f, -1.5f);
   Material green{glm::vec3(0.25f, 0.8f, 0.3f), 0.0f};
   Triangle face0(b0, b1, apex, green);
   Triangle face1(b1, b2, apex, green);
@@ -279,9 +282,14 @@ void trax_main() {
   for (int pixel = atomicinc(0); pixel < width * height; pixel = atomicinc(0)) {
     int x = pixel % width;
     int y = pixel / width;
-    float u = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) - 1.0f;
-    float v = 2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(height) - 1.0f;
-    glm::vec3 color = glm::clamp(trace(scene, camera.generateRay(u, v), 0), 0.0f, 1.0f);
+    float u =
+        2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) -
+        1.0f;
+    float v =
+        2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(height) -
+        1.0f;
+    glm::vec3 color =
+        glm::clamp(trace(scene, camera.generateRay(u, v), 0), 0.0f, 1.0f);
     image.set(x, y, trax::Color(color.r, color.g, color.b));
   }
 }

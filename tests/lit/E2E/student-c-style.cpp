@@ -120,7 +120,8 @@ void trax_main() {
   spheres[0].radius = 100;
   spheres[0].color = vec3(0.8f, 0.8f, 0.8f);
   for (int i = 1; i < NUM_SPHERES; i++) {
-    spheres[i].center = vec3((rand() % 100) / 25.0f - 2.0f, randf() * 0.5f, -2.0f - randf());
+    spheres[i].center =
+        vec3((rand() % 100) / 25.0f - 2.0f, randf() * 0.5f, -2.0f - randf());
     spheres[i].radius = 0.25f + randf() * 0.3f;
     spheres[i].color = vec3(randf(), randf(), randf());
   }
@@ -137,8 +138,8 @@ void trax_main() {
     // CHECK-NEXT: sphere 2 at (-1.040, 0.286, -2.078) r=0.367
     // CHECK-NEXT: sphere 3 at (0.280, 0.098, -2.135) r=0.291
     // CHECK-NEXT: sphere 4 at (-1.520, 0.015, -2.287) r=0.371
-    printf("min %d max %d fmin %.2f abs %d\n", min(16777217, 16777219), max(-4, 7),
-           min(2.5f, 1.25f), abs(-9));
+    printf("min %d max %d fmin %.2f abs %d\n", min(16777217, 16777219),
+           max(-4, 7), min(2.5f, 1.25f), abs(-9));
     // CHECK-NEXT: min 16777217 max 7 fmin 1.25 abs 9
   }
 

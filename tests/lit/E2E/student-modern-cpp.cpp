@@ -32,10 +32,16 @@ namespace rt {
 template <std::floating_point T> struct Vec3 {
   T x{}, y{}, z{};
 
-  constexpr Vec3 operator+(const Vec3 &o) const { return {x + o.x, y + o.y, z + o.z}; }
-  constexpr Vec3 operator-(const Vec3 &o) const { return {x - o.x, y - o.y, z - o.z}; }
+  constexpr Vec3 operator+(const Vec3 &o) const {
+    return {x + o.x, y + o.y, z + o.z};
+  }
+  constexpr Vec3 operator-(const Vec3 &o) const {
+    return {x - o.x, y - o.y, z - o.z};
+  }
   constexpr Vec3 operator*(T s) const { return {x * s, y * s, z * s}; }
-  constexpr Vec3 operator*(const Vec3 &o) const { return {x * o.x, y * o.y, z * o.z}; }
+  constexpr Vec3 operator*(const Vec3 &o) const {
+    return {x * o.x, y * o.y, z * o.z};
+  }
   constexpr Vec3 operator-() const { return {-x, -y, -z}; }
   constexpr Vec3 &operator+=(const Vec3 &o) { return *this = *this + o; }
   constexpr auto operator<=>(const Vec3 &) const = default;
@@ -73,8 +79,8 @@ struct Light {
 };
 
 // The smallest root in (tMin, tMax), if any.
-constexpr std::optional<float> intersect(const Sphere &s, const Ray &r, float tMin,
-                                         float tMax) {
+constexpr std::optional<float> intersect(const Sphere &s, const Ray &r,
+                                         float tMin, float tMax) {
   const Vec oc = r.origin - s.center;
   const float b = dot(oc, r.dir);
   const float c = dot(oc, oc) - s.radius * s.radius;
@@ -89,8 +95,9 @@ constexpr std::optional<float> intersect(const Sphere &s, const Ray &r, float tM
 }
 
 template <std::size_t N>
-std::optional<Hit> closestHit(std::span<const Sphere, N> spheres, const Ray &ray,
-                              float tMax = std::numeric_limits<float>::infinity()) {
+std::optional<Hit>
+closestHit(std::span<const Sphere, N> spheres, const Ray &ray,
+           float tMax = std::numeric_limits<float>::infinity()) {
   std::optional<Hit> best;
   std::for_each(spheres.begin(), spheres.end(), [&](const Sphere &s) {
     if (auto t = intersect(s, ray, 1e-3f, best ? best->t : tMax))
@@ -115,7 +122,9 @@ constexpr std::array<Light, 2> kLights{{
 
 static_assert(kScene.size() == 4 && kScene[1].radius == 0.5f);
 
-template <class... Ts> constexpr auto sum(Ts... xs) { return (xs + ... + 0.0f); }
+template <class... Ts> constexpr auto sum(Ts... xs) {
+  return (xs + ... + 0.0f);
+}
 
 template <class T> constexpr T saturate(T v) {
   if constexpr (std::is_same_v<T, Color>)
@@ -142,7 +151,8 @@ Color shade(const Ray &ray) {
                            const float dist = std::sqrt(dot(toLight, toLight));
                            const Vec l = toLight * (1.0f / dist);
                            const float lambert = std::max(dot(n, l), 0.0f);
-                           if (lambert > 0.0f && !closestHit(scene, Ray{p, l}, dist))
+                           if (lambert > 0.0f &&
+                               !closestHit(scene, Ray{p, l}, dist))
                              acc += sphere->albedo * light.intensity * lambert;
                            return acc;
                          });
@@ -158,10 +168,11 @@ void trax_main() {
   if (GetThreadID() == 0 && GetCoreID() == 0) {
     // The spheres sorted by their distance from the eye, with a lambda.
     std::array<std::pair<float, int>, kSpheres> order{};
-    std::transform(kScene.begin(), kScene.end(), order.begin(), [i = 0](const Sphere &s) mutable {
-      const Vec d = s.center - Vec{0.0f, 0.0f, 1.0f};
-      return std::pair{dot(d, d), i++};
-    });
+    std::transform(kScene.begin(), kScene.end(), order.begin(),
+                   [i = 0](const Sphere &s) mutable {
+                     const Vec d = s.center - Vec{0.0f, 0.0f, 1.0f};
+                     return std::pair{dot(d, d), i++};
+                   });
     std::sort(order.begin(), order.end(),
               [](const auto &a, const auto &b) { return a.first < b.first; });
     printf("nearest first:");
@@ -172,8 +183,9 @@ void trax_main() {
     const auto smallest = std::min_element(
         kScene.begin(), kScene.end(),
         [](const Sphere &a, const Sphere &b) { return a.radius < b.radius; });
-    printf("smallest %d r=%.2f sum=%.2f eps=%e\n", static_cast<int>(smallest - kScene.begin()),
-           smallest->radius, sum(1.0f, 2.5f, 0.25f), std::numeric_limits<float>::epsilon());
+    printf("smallest %d r=%.2f sum=%.2f eps=%e\n",
+           static_cast<int>(smallest - kScene.begin()), smallest->radius,
+           sum(1.0f, 2.5f, 0.25f), std::numeric_limits<float>::epsilon());
     // CHECK-NEXT: smallest 3 r=0.35 sum=3.75 eps=1.192093e-07
   }
 
@@ -187,8 +199,13 @@ void trax_main() {
     Color color{};
     std::for_each(offsets.begin(), offsets.end(), [&](const auto &offset) {
       const auto [dx, dy] = offset;
-      const float u = (2.0f * (static_cast<float>(x) + dx) / static_cast<float>(width) - 1.0f) * aspect;
-      const float v = 2.0f * (static_cast<float>(y) + dy) / static_cast<float>(height) - 1.0f;
+      const float u =
+          (2.0f * (static_cast<float>(x) + dx) / static_cast<float>(width) -
+           1.0f) *
+          aspect;
+      const float v =
+          2.0f * (static_cast<float>(y) + dy) / static_cast<float>(height) -
+          1.0f;
       color += shade(Ray{eye, normalize(Vec{u, v, -1.5f})});
     });
     const Color c = saturate(color * 0.25f);

@@ -50,7 +50,9 @@ public:
   }
 
   float length() const { return std::sqrt(dot(*this)); }
-  float dot(const Vec3 &v) const { return e_[0] * v.e_[0] + e_[1] * v.e_[1] + e_[2] * v.e_[2]; }
+  float dot(const Vec3 &v) const {
+    return e_[0] * v.e_[0] + e_[1] * v.e_[1] + e_[2] * v.e_[2];
+  }
 
   friend Vec3 operator+(Vec3 a, const Vec3 &b) { return a += b; }
   friend Vec3 operator-(const Vec3 &a, const Vec3 &b) { return a + (-b); }
@@ -88,7 +90,8 @@ class Material {
 public:
   virtual ~Material() = default;
   // Non-virtual interface: every material adds the ambient term.
-  Color shade(const HitInfo &hit, const Ray &ray, const Scene &scene, int depth) const {
+  Color shade(const HitInfo &hit, const Ray &ray, const Scene &scene,
+              int depth) const {
     return ambient() + direct(hit, ray, scene, depth);
   }
   virtual const char *name() const = 0;
@@ -106,7 +109,8 @@ public:
   Object &operator=(const Object &) = delete;
   virtual ~Object() = default;
 
-  virtual bool hit(const Ray &ray, float tMin, float tMax, HitInfo &info) const = 0;
+  virtual bool hit(const Ray &ray, float tMin, float tMax,
+                   HitInfo &info) const = 0;
   const Material &material() const { return material_; }
 
 private:
@@ -118,7 +122,8 @@ public:
   Sphere(const Vec3 &center, float radius, const Material &material)
       : Object(material), center_(center), radius_(radius) {}
 
-  bool hit(const Ray &ray, float tMin, float tMax, HitInfo &info) const override {
+  bool hit(const Ray &ray, float tMin, float tMax,
+           HitInfo &info) const override {
     Vec3 oc = ray.origin - center_;
     float b = oc.dot(ray.direction);
     float c = oc.dot(oc) - radius_ * radius_;
@@ -147,7 +152,8 @@ class Scene {
 public:
   static constexpr int kMaxObjects = 8;
 
-  Scene(std::initializer_list<const Object *> objects, const Vec3 &light) : light_(light) {
+  Scene(std::initializer_list<const Object *> objects, const Vec3 &light)
+      : light_(light) {
     for (const Object *object : objects)
       objects_[count_++] = object;
   }
@@ -195,7 +201,8 @@ public:
   const char *name() const override { return "lambert"; }
 
 protected:
-  Color direct(const HitInfo &hit, const Ray &, const Scene &scene, int) const override {
+  Color direct(const HitInfo &hit, const Ray &, const Scene &scene,
+               int) const override {
     if (scene.inShadow(hit.point))
       return Color();
     Vec3 l = unit(scene.light() - hit.point);
@@ -211,7 +218,8 @@ private:
 // A Lambert surface with a highlight: extends its base's direct term.
 class Phong : public Lambert {
 public:
-  Phong(const Color &albedo, float exponent) : Lambert(albedo), exponent_(exponent) {}
+  Phong(const Color &albedo, float exponent)
+      : Lambert(albedo), exponent_(exponent) {}
   const char *name() const override { return "phong"; }
 
 protected:
@@ -299,8 +307,8 @@ void trax_main() {
     // CHECK: 3 objects: lambert phong mirror
     Vec3 v(1.0f, 2.0f, 3.0f);
     v[1] = 4.0f;
-    printf("v = (%.1f, %.1f, %.1f) |v| = %.4f same %d\n", v.x(), v.y(), v.z(), v.length(),
-           static_cast<int>(v == Vec3(1.0f, 4.0f, 3.0f)));
+    printf("v = (%.1f, %.1f, %.1f) |v| = %.4f same %d\n", v.x(), v.y(), v.z(),
+           v.length(), static_cast<int>(v == Vec3(1.0f, 4.0f, 3.0f)));
     // CHECK-NEXT: v = (1.0, 4.0, 3.0) |v| = 5.0990 same 1
   }
 
@@ -308,8 +316,12 @@ void trax_main() {
   const Vec3 eye(0.0f, 0.2f, 1.0f);
   for (int pixel = atomicinc(0); pixel < width * height; pixel = atomicinc(0)) {
     int x = pixel % width, y = pixel / width;
-    float u = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) - 1.0f;
-    float v = 2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(height) - 1.0f;
+    float u =
+        2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) -
+        1.0f;
+    float v =
+        2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(height) -
+        1.0f;
     Color c = scene.trace(Ray{eye, unit(Vec3(u, v - 0.15f, -1.4f))}, 0);
     image.set(x, y, trax::Color(tone(c[0]), tone(c[1]), tone(c[2])));
   }
