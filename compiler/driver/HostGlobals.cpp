@@ -1,12 +1,13 @@
 // Per-thread globals and constructors for --host programs (HostGlobals.h).
 #include "HostGlobals.h"
 
+#include "GlobalConstructors.h"
+
 #include <llvm/ADT/SmallPtrSet.h>
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/Transforms/Utils/ModuleUtils.h>
 
-#include <algorithm>
 
 namespace trax::driver {
 
@@ -44,30 +45,6 @@ referencedBy(const llvm::GlobalVariable &g) {
   if (g.hasInitializer())
     collectReferenced(g.getInitializer(), out, seen);
   return out;
-}
-
-// The original constructors, in priority order (and llvm.global_ctors gone).
-std::vector<llvm::Function *> takeConstructors(llvm::Module &module) {
-  std::vector<std::pair<uint64_t, llvm::Function *>> calls;
-  llvm::GlobalVariable *ctors = module.getGlobalVariable("llvm.global_ctors");
-  if (!ctors || !ctors->hasInitializer())
-    return {};
-  if (auto *list = llvm::dyn_cast<llvm::ConstantArray>(ctors->getInitializer()))
-    for (llvm::Value *entry : list->operands()) {
-      auto *fields = llvm::cast<llvm::ConstantStruct>(entry);
-      auto *priority = llvm::cast<llvm::ConstantInt>(fields->getOperand(0));
-      if (auto *f = llvm::dyn_cast<llvm::Function>(
-              fields->getOperand(1)->stripPointerCasts()))
-        calls.emplace_back(priority->getZExtValue(), f);
-    }
-  std::stable_sort(
-      calls.begin(), calls.end(),
-      [](const auto &a, const auto &b) { return a.first < b.first; });
-  ctors->eraseFromParent();
-  std::vector<llvm::Function *> functions;
-  for (auto &[priority, f] : calls)
-    functions.push_back(f);
-  return functions;
 }
 
 } // namespace
@@ -111,7 +88,7 @@ unsigned giveEachThreadItsGlobals(llvm::Module &module) {
     g->setConstant(false);
     g->setThreadLocal(true);
   }
-  std::vector<llvm::Function *> constructors = takeConstructors(module);
+  std::vector<llvm::Function *> constructors = takeGlobalConstructors(module);
   if (stores.empty() && constructors.empty())
     return static_cast<unsigned>(local.size());
 

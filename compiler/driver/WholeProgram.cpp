@@ -1,5 +1,7 @@
 #include "WholeProgram.h"
 
+#include "GlobalConstructors.h"
+
 #include <llvm/ADT/StringSwitch.h>
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/IRBuilder.h>
@@ -29,28 +31,13 @@ bool isRuntimeEntry(llvm::StringRef name) {
 // Every thread has its own copy of the globals, so every thread runs the
 // constructors: call them at the start of _start, in priority order.
 void runConstructorsFromStart(llvm::Module &module) {
-  llvm::GlobalVariable *ctors = module.getGlobalVariable("llvm.global_ctors");
   llvm::Function *start = module.getFunction("_start");
-  if (!ctors || !start || start->isDeclaration())
+  if (!start || start->isDeclaration())
     return;
-  std::vector<std::pair<uint64_t, llvm::Function *>> calls;
-  if (auto *list =
-          llvm::dyn_cast<llvm::ConstantArray>(ctors->getInitializer())) {
-    for (llvm::Value *entry : list->operands()) {
-      auto *fields = llvm::cast<llvm::ConstantStruct>(entry);
-      auto *priority = llvm::cast<llvm::ConstantInt>(fields->getOperand(0));
-      if (auto *f = llvm::dyn_cast<llvm::Function>(
-              fields->getOperand(1)->stripPointerCasts()))
-        calls.emplace_back(priority->getZExtValue(), f);
-    }
-  }
-  std::stable_sort(
-      calls.begin(), calls.end(),
-      [](const auto &a, const auto &b) { return a.first < b.first; });
+  std::vector<llvm::Function *> constructors = takeGlobalConstructors(module);
   llvm::IRBuilder<> builder(&*start->getEntryBlock().getFirstInsertionPt());
-  for (auto &[priority, f] : calls)
+  for (llvm::Function *f : constructors)
     builder.CreateCall(f);
-  ctors->eraseFromParent();
 }
 
 // A program that registers destructors of static objects (atexit, with

@@ -19,6 +19,7 @@ add_executable(trax-cc
   ${driver_dir}/AsmLocations.cpp
   ${driver_dir}/HostBuild.cpp
   ${driver_dir}/HostGlobals.cpp
+  ${driver_dir}/GlobalConstructors.cpp
   # Build integration (issue 15 item 5): -MD & co, -E, -save-temps, -mllvm, link
   # errors that name the sources.
   ${driver_dir}/DependencyFile.cpp
