@@ -139,7 +139,7 @@ int buildForHost(const Options &options, const Toolchain &toolchain) {
   // configuration over LLVM's libc++ headers) over the host's C headers, so
   // that both builds run the same std::sort, <cmath> overloads and GLM.
   std::vector<std::string> common = {
-      "-std=" + options.standard, "-O" + std::to_string(options.optLevel),
+      "-O" + std::to_string(options.optLevel),
       // The same arithmetic as TRaX: no contraction, unsigned char, no errno.
       "-ffp-contract=off", "-funsigned-char", "-fno-math-errno", "-DTRAX=0",
       "-DTRAX_HOST=1"};
@@ -194,6 +194,18 @@ int buildForHost(const Options &options, const Toolchain &toolchain) {
       return 1;
     std::vector<std::string> frontEnd = {clangxx};
     frontEnd.insert(frontEnd.end(), common.begin(), common.end());
+    // C sources stay C (as in the TRaX build); C++ has TRaX's -fno-exceptions
+    // and -fno-rtti, so that libc++ needs none of its exception classes.
+    bool isC = ext == ".c";
+    bool cxxStandard = llvm::StringRef(options.standard).contains("++");
+    if (isC)
+      frontEnd.insert(frontEnd.end(),
+                      {"-x", "c",
+                       "-std=" + (cxxStandard ? std::string("c17")
+                                              : options.standard)});
+    else
+      frontEnd.insert(frontEnd.end(), {"-std=" + options.standard,
+                                       "-fno-exceptions", "-fno-rtti"});
     frontEnd.insert(frontEnd.end(), includes.begin(), includes.end());
     frontEnd.insert(frontEnd.end(), options.frontEndArgs.begin(),
                     options.frontEndArgs.end());

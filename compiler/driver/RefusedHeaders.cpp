@@ -40,6 +40,9 @@ constexpr std::string_view noLocale =
     "functions of <cctype>";
 constexpr std::string_view noSignals =
     "TRaX has no signals or non-local jumps";
+constexpr std::string_view glmStrings =
+    "glm::to_string builds a std::string, which needs a heap TRaX does not "
+    "have; print the components with printf (\"%f %f %f\", v.x, v.y, v.z)";
 constexpr std::string_view notStandard =
     "<bits/stdc++.h> is GCC's internal header, not standard C++; include the "
     "headers you use (<algorithm>, <cmath>, <array>, ...)";
@@ -75,6 +78,7 @@ std::optional<std::string_view> refusedHeaderReason(std::string_view name) {
       .Cases("csignal", "signal.h", "csetjmp", "setjmp.h", noSignals)
       .Cases("malloc.h", "alloca.h", noHeap)
       .Case("bits/stdc++.h", notStandard)
+      .Case("glm/gtx/string_cast.hpp", glmStrings)
       .Default(std::nullopt);
 }
 

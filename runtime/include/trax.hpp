@@ -6,6 +6,10 @@
 #ifndef TRAX_HPP
 #define TRAX_HPP
 
+#ifndef __cplusplus
+#error "trax.hpp is C++: compile this file as C++ (.cpp), or use only the C headers (stdio.h, math.h, ...) from C"
+#else
+
 #include "trax/intrinsics.hpp"
 #include "trax/math.hpp"
 #include "trax/print.hpp"
@@ -55,5 +59,7 @@ TRAX_ALWAYS_INLINE int GetL2ID() { return trax_getid(3); }
 #ifndef TRAX_NO_MODERN_API
 #include "trax/geometry.hpp"
 #endif
+
+#endif // __cplusplus
 
 #endif // TRAX_HPP

@@ -9,6 +9,7 @@
 #include "trax/intrinsics.hpp"
 
 #include <algorithm>
+#include <new>
 
 using size_t = __SIZE_TYPE__;
 
@@ -104,6 +105,15 @@ void operator delete[](void *, size_t) noexcept {
 void *operator new(size_t) {
   fail("%s", "operator new called by library code: TRaX has no heap (a "
              "std::function holding a callable larger than its buffer?)\n");
+}
+void *operator new(size_t, std::align_val_t) {
+  fail("%s", "operator new called by library code: TRaX has no heap\n");
+}
+void operator delete(void *, std::align_val_t) noexcept {
+  fail("%s", "operator delete called: TRaX has no heap\n");
+}
+void operator delete(void *, size_t, std::align_val_t) noexcept {
+  fail("%s", "operator delete called: TRaX has no heap\n");
 }
 void *operator new[](size_t) {
   fail("%s", "operator new[] called by library code: TRaX has no heap\n");

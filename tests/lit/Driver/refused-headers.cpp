@@ -9,6 +9,7 @@
 // RUN: not trax-cc -fsyntax-only -DWHICH=6 %s 2>&1 | FileCheck %s --check-prefix=MEMORY
 // RUN: not trax-cc -fsyntax-only -DWHICH=7 %s 2>&1 | FileCheck %s --check-prefix=BITS
 // RUN: not trax-cc -fsyntax-only -DWHICH=8 %s 2>&1 | FileCheck %s --check-prefix=CHRONO
+// RUN: not trax-cc -fsyntax-only -DWHICH=9 %s 2>&1 | FileCheck %s --check-prefix=GLMSTRING
 // RUN: not trax-cc -O2 -DWHICH=1 %s -o %t 2>&1 | FileCheck %s --check-prefix=VECTOR
 // RUN: not trax-cc --host -DWHICH=3 %s -o %t 2>&1 | FileCheck %s --check-prefix=IOSTREAM
 // Allowed: <functional> includes parts of <memory> and <exception> internally.
@@ -43,6 +44,9 @@
 #elif WHICH == 8
 #include <chrono>
 // CHRONO: refused-headers.cpp:[[@LINE-1]]:10: fatal error: <chrono> cannot be used in TRaX code: TRaX has no wall clock
+#elif WHICH == 9
+#include <glm/gtx/string_cast.hpp>
+// GLMSTRING: refused-headers.cpp:[[@LINE-1]]:10: fatal error: <glm/gtx/string_cast.hpp> cannot be used in TRaX code: glm::to_string builds a std::string
 #endif
 
 void trax_main() {}

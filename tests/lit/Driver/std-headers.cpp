@@ -47,6 +47,7 @@
 #include <tuple>
 #include <type_traits>
 #include <utility>
+#include <variant>
 
 #include "trax.hpp"
 
@@ -149,6 +150,12 @@ void trax_main() {
   alignas(Hit) unsigned char storage[sizeof(Hit)];
   Hit *placed = new (storage) Hit{2.0f, 3};
   assert(placed->id == 3);
+  // <functional>'s std::function and <variant>'s std::visit (--host too: no exception classes)
+  std::function<int(int)> square = [](int k) { return k * k; };
+  std::variant<int, float> shape = 2.5f;
+  float visited = std::visit([](auto value) { return static_cast<float>(value) * 2.0f; }, shape);
+  printf("function %d variant %f index %d\n", square(7), visited, static_cast<int>(shape.index()));
+  // CHECK-NEXT: function 49 variant 5.000000 index 1
   // simtrax's min/max stay exact for integers
   printf("min %d max %d mixed %f\n", min(16777217, 16777219), max(-3, 2), min(1, 0.5f));
   // CHECK-NEXT: min 16777217 max 2 mixed 0.500000
