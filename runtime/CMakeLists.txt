@@ -4,9 +4,9 @@
 # The C and C++ library functions TRaX code calls (docs/runtime.md "Standard library"): the ones
 # whose results a host C library would not reproduce (math, qsort, rand) are in --host builds
 # too; the rest only on TRaX (the host's compute the same).
-set(trax_libc_both_sources lib/cmath.cpp lib/qsort.cpp lib/rand.cpp)
+set(trax_libc_both_sources lib/cmath.cpp lib/fma.cpp lib/special.cpp lib/qsort.cpp lib/rand.cpp)
 set(trax_runtime_sources lib/start.cpp lib/memory.cpp lib/math.cpp lib/int64.cpp lib/format.cpp
-  ${trax_libc_both_sources} lib/cstring.cpp lib/cstdlib.cpp lib/cstdio.cpp lib/cxxabi.cpp)
+  ${trax_libc_both_sources} lib/cstring.cpp lib/cstdlib.cpp lib/strtof.cpp lib/cstdio.cpp lib/cxxabi.cpp)
 file(GLOB_RECURSE trax_runtime_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/*
   ${CMAKE_CURRENT_SOURCE_DIR}/std/include/*)
 

@@ -13,8 +13,8 @@ namespace trax::driver {
 namespace {
 
 // The C function for a float intrinsic; empty for the ones TRaX does in one
-// instruction (sqrt, fabs, minnum, maxnum, copysign, fma) or LLVM expands
-// inline.
+// instruction (sqrt, fabs, minnum, maxnum, copysign; fma with -mfma) or LLVM
+// expands inline.
 llvm::StringRef runtimeFunctionFor(unsigned id) {
   switch (id) {
   case llvm::Intrinsic::sin: return "sinf";
@@ -59,7 +59,9 @@ bool isRuntimeMathFunction(llvm::StringRef name) {
     for (const char *n : {"fmodf", "sqrtf", "fabsf", "fminf", "fmaxf",
                           "copysignf", "hypotf", "cbrtf", "expm1f", "log1pf",
                           "remainderf", "fdimf", "frexpf", "modff", "scalbnf",
-                          "asinhf", "acoshf", "atanhf", "atan2f"})
+                          "asinhf", "acoshf", "atanhf", "atan2f", "fmaf",
+                          "erff", "erfcf", "tgammaf", "lgammaf", "lgammaf_r",
+                          "remquof", "scalblnf"})
       set.insert(n);
     return set;
   }();
@@ -96,7 +98,7 @@ llvm::CallInst *callInstead(llvm::Instruction &old, llvm::StringRef name,
 
 } // namespace
 
-unsigned callRuntimeForFloatMath(llvm::Module &module) {
+unsigned callRuntimeForFloatMath(llvm::Module &module, bool fmaInstruction) {
   llvm::SmallVector<llvm::Instruction *, 32> done;
   for (llvm::Function &f : module) {
     for (llvm::Instruction &i : llvm::instructions(f)) {
@@ -108,6 +110,8 @@ unsigned callRuntimeForFloatMath(llvm::Module &module) {
           direct->addFnAttr(llvm::Attribute::NoBuiltin);
       } else if (auto *call = llvm::dyn_cast<llvm::IntrinsicInst>(&i)) {
         llvm::StringRef name = runtimeFunctionFor(call->getIntrinsicID());
+        if (call->getIntrinsicID() == llvm::Intrinsic::fma && !fmaInstruction)
+          name = "fmaf";
         if (name.empty() || !isFloatOperation(*call) ||
             call->getType()->isVectorTy())
           continue;

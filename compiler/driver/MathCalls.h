@@ -11,7 +11,12 @@
 
 namespace trax::driver {
 
-// Returns the number of operations rewritten.
-unsigned callRuntimeForFloatMath(llvm::Module &module);
+// Returns the number of operations rewritten. Without the fma instruction
+// (TRaX code built without -mfma), `llvm.fma.f32` (std::fma, fmaf) becomes a
+// call to the runtime's exact fmaf too: left to the backend, it would be a
+// libcall that appears only after the runtime has been linked. The host always
+// has an exact fma (its instruction or its C library's fmaf).
+unsigned callRuntimeForFloatMath(llvm::Module &module,
+                                 bool fmaInstruction = true);
 
 } // namespace trax::driver

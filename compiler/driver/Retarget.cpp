@@ -84,8 +84,8 @@ void annotateOperation(llvm::Function &f, Effect effect) {
 
 } // namespace
 
-void retargetToTrax(llvm::Module &module) {
-  callRuntimeForFloatMath(module);
+void retargetToTrax(llvm::Module &module, bool fmaInstruction) {
+  callRuntimeForFloatMath(module, fmaInstruction);
   module.setTargetTriple(traxTriple);
   module.setDataLayout(traxDataLayout);
   for (llvm::Function &f : module) {

@@ -11,6 +11,7 @@ namespace trax::driver {
 inline constexpr const char *traxTriple = "trax-unknown-elf";
 inline constexpr const char *traxDataLayout = "e-m:e-p:32:32-i64:64-n32-S128";
 
-void retargetToTrax(llvm::Module &module);
+// `fmaInstruction`: the program is built with -mfma (MathCalls.h).
+void retargetToTrax(llvm::Module &module, bool fmaInstruction);
 
 } // namespace trax::driver

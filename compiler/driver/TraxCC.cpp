@@ -259,7 +259,7 @@ public:
         objects.push_back(input); // an ELF object: trax-ld checks it
         continue;
       }
-      retargetToTrax(*module);
+      retargetToTrax(*module, options_.fma);
       if (!verify(*module, input))
         return 1;
       if (options_.saveTemps != SaveTemps::None &&
@@ -399,7 +399,7 @@ private:
         std::move(modules), toolchain_.runtimeBitcode, names, traxMainReported);
     if (!program)
       return 1;
-    retargetToTrax(*program);
+    retargetToTrax(*program, options_.fma);
     prepareForWholeProgramOptimisation(*program, options_.optLevel > 0);
     llvm::TargetMachine *machine = targetMachine(!options_.emitLLVM);
     if (!machine && !options_.emitLLVM)

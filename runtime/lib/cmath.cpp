@@ -8,9 +8,14 @@
 // error at the user's line.
 #include "trax/math.hpp"
 
+#ifdef TRAX_RUNTIME_TEST_NAMES // tests/runtime: beside the host's own functions
+#define TRAX_C_FUNCTION(result, cname, parameters)                             \
+  extern "C" result trax_c_##cname parameters
+#else
 #define TRAX_C_FUNCTION(result, cname, parameters)                             \
   extern "C" result trax_c_##cname parameters __asm__(#cname);                 \
   extern "C" result trax_c_##cname parameters
+#endif
 
 namespace {
 
@@ -33,23 +38,6 @@ float roundHalfEven(float x) {
   return trax::copysign(r, x); // -0.3 rounds to -0
 }
 
-// x * 2^n for any n (three steps keep every factor a normal float).
-float scaleBy(float x, int n) {
-  if (n > 300)
-    n = 300;
-  if (n < -300)
-    n = -300;
-  while (n > 127) {
-    x *= floatOf(254u << 23);
-    n -= 127;
-  }
-  while (n < -126) {
-    x *= floatOf(1u << 23); // 2^-126
-    n += 126;
-  }
-  return x * floatOf(static_cast<unsigned>(n + 127) << 23);
-}
-
 // The exponent of a finite nonzero x, as ilogb (subnormals included).
 int exponentOf(float x) {
   unsigned b = bitsOf(x) & 0x7fffffffu;
@@ -57,6 +45,31 @@ int exponentOf(float x) {
   if (e != 0)
     return e - 127;
   return (31 - __builtin_clz(b)) - 149; // subnormal: b * 2^-149
+}
+
+// 2^k for k in [-126, 127].
+float powerOfTwo(int k) { return floatOf(static_cast<unsigned>(k + 127) << 23); }
+
+// x * 2^n for any n, rounded once: x is first brought exactly into [1, 2),
+// and a subnormal result comes from a single multiplication.
+float scaleBy(float x, int n) {
+  if (x == 0.0f || isNaN(x) || trax::fabs(x) == floatInfinity)
+    return x;
+  if (n > 300)
+    n = 300;
+  if (n < -300)
+    n = -300;
+  int e = exponentOf(x);
+  int half = -e / 2;
+  float m = x * powerOfTwo(half) * powerOfTwo(-e - half); // exact
+  int k = e + n;
+  if (k > 127)
+    return m * powerOfTwo(127) * 2.0f; // overflows to +-inf
+  if (k >= -126)
+    return m * powerOfTwo(k);
+  if (k >= -150)
+    return m * powerOfTwo(-126) * powerOfTwo(k + 126); // one rounding
+  return m * powerOfTwo(-126) * powerOfTwo(-126); // rounds to +-0
 }
 
 } // namespace
@@ -289,4 +302,95 @@ TRAX_C_FUNCTION(float, hypotf, (float x, float y)) {
     return 0.0f;
   float r = small / big; // no overflow or underflow in the square
   return big * trax::sqrt(1.0f + r * r);
+}
+
+// --- the rest of C99's float <math.h>, picolibc's extensions, and the
+// classification helpers picolibc's C macros call (fpclassify, isnan, ...) ---
+
+// The NaN (TRaX has one: 0x7fc00000); the payload text is ignored.
+TRAX_C_FUNCTION(float, nanf, (const char *)) { return __builtin_nanf(""); }
+TRAX_C_FUNCTION(float, infinityf, ()) { return floatInfinity; }
+TRAX_C_FUNCTION(float, scalblnf, (float x, long n)) {
+  // long is 64-bit on the host: clamp before scaleBy narrows it.
+  return scaleBy(x, n > 1000 ? 1000 : n < -1000 ? -1000 : static_cast<int>(n));
+}
+// x * 2^y for an integral y (picolibc's obsolete scalbf).
+TRAX_C_FUNCTION(float, scalbf, (float x, float y)) {
+  if (isNaN(x) || isNaN(y))
+    return x + y;
+  if (trax::fabs(y) == floatInfinity) {
+    if ((y > 0.0f && x == 0.0f) || (y < 0.0f && trax::fabs(x) == floatInfinity))
+      return __builtin_nanf("");
+    return y > 0.0f ? x * y : x / -y;
+  }
+  if (trax::trunc(y) != y)
+    return __builtin_nanf("");
+  return scaleBy(x, y > 1000.0f ? 1000 : y < -1000.0f ? -1000 : static_cast<int>(y));
+}
+// The remainder of remainderf, and the quotient's low three bits with the
+// sign of x / y.
+TRAX_C_FUNCTION(float, remquof, (float x, float y, int *quotient)) {
+  *quotient = 0;
+  if (isNaN(x) || isNaN(y) || trax::fabs(x) == floatInfinity || y == 0.0f)
+    return __builtin_nanf("");
+  float ay = trax::fabs(y);
+  // |x| reduced modulo 8|y| (exact) keeps the low three bits of the quotient
+  // and its parity, which ties round by.
+  float ax = trax::fabs(x);
+  if (ay < 0x1p124f)
+    ax = trax::fmod(ax, 8.0f * ay);
+  float r = trax_c_remainderf(ax, ay); // ax - n ay exactly, n in [0, 8]
+  // n from ax/ay - r/ay: each quotient is below 8 and errs by ~2^-21.
+  int n = static_cast<int>(trax::round(ax / ay - r / ay));
+  n &= 7;
+  *quotient = (bitsOf(x) ^ bitsOf(y)) >> 31 ? -n : n;
+  return x < 0.0f ? -r : r;
+}
+TRAX_C_FUNCTION(float, dremf, (float x, float y)) {
+  return trax_c_remainderf(x, y);
+}
+TRAX_C_FUNCTION(float, pow10f, (float x)) { return trax_c_exp10f(x); }
+TRAX_C_FUNCTION(void, sincosf, (float x, float *s, float *c)) {
+  *s = trax::sin(x);
+  *c = trax::cos(x);
+}
+// The mantissa in [1, 2): x * 2^-ilogb(x).
+TRAX_C_FUNCTION(float, significandf, (float x)) {
+  if (x == 0.0f || isNaN(x) || trax::fabs(x) == floatInfinity)
+    return x;
+  return scaleBy(x, -exponentOf(x));
+}
+TRAX_C_FUNCTION(float, getpayloadf, (const float *x)) {
+  if (!isNaN(*x))
+    return -1.0f;
+  return static_cast<float>(bitsOf(*x) & 0x3fffffu);
+}
+
+namespace {
+int classify(float x) {
+  unsigned b = bitsOf(x) & 0x7fffffffu;
+  if (b > 0x7f800000u)
+    return 0; // FP_NAN (picolibc's and glibc's values)
+  if (b == 0x7f800000u)
+    return 1; // FP_INFINITE
+  if (b == 0)
+    return 2; // FP_ZERO
+  return b < 0x00800000u ? 3 : 4; // FP_SUBNORMAL, FP_NORMAL
+}
+} // namespace
+
+TRAX_C_FUNCTION(int, __fpclassifyf, (float x)) { return classify(x); }
+TRAX_C_FUNCTION(int, __finitef, (float x)) { return classify(x) >= 2; }
+TRAX_C_FUNCTION(int, finitef, (float x)) { return classify(x) >= 2; }
+TRAX_C_FUNCTION(int, __isinff, (float x)) {
+  return classify(x) == 1 ? ((bitsOf(x) >> 31) ? -1 : 1) : 0;
+}
+TRAX_C_FUNCTION(int, isinff, (float x)) { return classify(x) == 1; }
+TRAX_C_FUNCTION(int, __isnanf, (float x)) { return classify(x) == 0; }
+TRAX_C_FUNCTION(int, isnanf, (float x)) { return classify(x) == 0; }
+TRAX_C_FUNCTION(int, __signbitf, (float x)) { return bitsOf(x) >> 31; }
+TRAX_C_FUNCTION(int, __iseqsigf, (float x, float y)) { return x == y; }
+// A NaN whose quiet bit is clear.
+TRAX_C_FUNCTION(int, __issignalingf, (float x)) {
+  return classify(x) == 0 && !(bitsOf(x) & 0x400000u);
 }
