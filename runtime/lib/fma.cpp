@@ -22,8 +22,7 @@ inline float floatOf(u32 b) { return __builtin_bit_cast(float, b); }
 
 int leadingZeros64(u64 x) { // x != 0
   u32 high = static_cast<u32>(x >> 32);
-  return high ? __builtin_clz(high)
-              : 32 + __builtin_clz(static_cast<u32>(x));
+  return high ? __builtin_clz(high) : 32 + __builtin_clz(static_cast<u32>(x));
 }
 
 // x * 2^shift; bits shifted out to the right are ORed into bit 0 ("sticky"):

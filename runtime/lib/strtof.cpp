@@ -159,8 +159,9 @@ float decimalToFloat(const Big &digits, int digitCount, int exponent,
 float binaryToFloat(u64 mantissa, int exponent, bool sticky) {
   if (mantissa == 0)
     return 0.0f;
-  int top = 63 - (mantissa >> 32 ? __builtin_clz(static_cast<u32>(mantissa >> 32))
-                                 : 32 + __builtin_clz(static_cast<u32>(mantissa)));
+  int top =
+      63 - (mantissa >> 32 ? __builtin_clz(static_cast<u32>(mantissa >> 32))
+                           : 32 + __builtin_clz(static_cast<u32>(mantissa)));
   if (exponent > 200)
     return floatOf(0x7f800000u);
   if (exponent < -400)
@@ -307,8 +308,8 @@ TRAX_C_FUNCTION(float, strtof, (const char *s, char **end)) {
     stop = p + 3;
     if (*stop == '(') { // nan(n-char-sequence): the text is ignored
       const char *q = stop + 1;
-      while ((*q >= '0' && *q <= '9') || (lower(*q) >= 'a' && lower(*q) <= 'z') ||
-             *q == '_')
+      while ((*q >= '0' && *q <= '9') ||
+             (lower(*q) >= 'a' && lower(*q) <= 'z') || *q == '_')
         ++q;
       if (*q == ')')
         stop = q + 1;

@@ -92,9 +92,9 @@ void expectFma(float a, float b, float c, long &failures) {
 TEST(Fmaf, EdgeCasesExactly) {
   const float edges[] = {0.0f,
                          -0.0f,
-                         floatOf(1),          // smallest subnormal
-                         floatOf(0x7fffffu),  // largest subnormal
-                         floatOf(0x800000u),  // smallest normal
+                         floatOf(1),         // smallest subnormal
+                         floatOf(0x7fffffu), // largest subnormal
+                         floatOf(0x800000u), // smallest normal
                          floatOf(0x800001u),
                          0x1p-75f,
                          0x1p-63f,
@@ -231,8 +231,9 @@ void sweep(const char *name, F f, R reference, Keep inUlp, double ulpBound,
 auto everywhere = [](float, double) { return true; };
 
 TEST(SpecialFunctions, ErfWholeRange) {
-  sweep("erff", trax_c_erff, [](double x) { return std::erf(x); }, everywhere,
-        1.5);
+  sweep(
+      "erff", trax_c_erff, [](double x) { return std::erf(x); }, everywhere,
+      1.5);
   EXPECT_EQ(trax_c_erff(INFINITY), 1.0f);
   EXPECT_EQ(trax_c_erff(-INFINITY), -1.0f);
   EXPECT_EQ(bitsOf(trax_c_erff(-0.0f)), bitsOf(-0.0f));
@@ -240,8 +241,9 @@ TEST(SpecialFunctions, ErfWholeRange) {
 }
 
 TEST(SpecialFunctions, ErfcWholeRange) {
-  sweep("erfcf", trax_c_erfcf, [](double x) { return std::erfc(x); },
-        everywhere, 4.0);
+  sweep(
+      "erfcf", trax_c_erfcf, [](double x) { return std::erfc(x); }, everywhere,
+      4.0);
   EXPECT_EQ(trax_c_erfcf(INFINITY), 0.0f);
   EXPECT_EQ(trax_c_erfcf(-INFINITY), 2.0f);
   EXPECT_EQ(trax_c_erfcf(0.0f), 1.0f);
@@ -249,8 +251,9 @@ TEST(SpecialFunctions, ErfcWholeRange) {
 }
 
 TEST(SpecialFunctions, TgammaWholeRange) {
-  sweep("tgammaf", trax_c_tgammaf, [](double x) { return std::tgamma(x); },
-        everywhere, 3.0);
+  sweep(
+      "tgammaf", trax_c_tgammaf, [](double x) { return std::tgamma(x); },
+      everywhere, 3.0);
   EXPECT_EQ(trax_c_tgammaf(5.0f), 24.0f);
   EXPECT_EQ(trax_c_tgammaf(0.0f), INFINITY);
   EXPECT_EQ(trax_c_tgammaf(-0.0f), -INFINITY);
@@ -265,8 +268,9 @@ TEST(SpecialFunctions, LgammaWholeRange) {
   auto ulpWhereNotNearNegativeZeros = [](float x, double exact) {
     return x > 0.0f || std::fabs(exact) >= 1.0 || !std::isfinite(exact);
   };
-  sweep("lgammaf", trax_c_lgammaf, [](double x) { return std::lgamma(x); },
-        ulpWhereNotNearNegativeZeros, 3.0, 1.5e-6);
+  sweep(
+      "lgammaf", trax_c_lgammaf, [](double x) { return std::lgamma(x); },
+      ulpWhereNotNearNegativeZeros, 3.0, 1.5e-6);
   int sign = 0;
   EXPECT_EQ(trax_c_lgammaf_r(1.0f, &sign), 0.0f);
   EXPECT_EQ(trax_c_lgammaf_r(2.0f, &sign), 0.0f);
@@ -347,8 +351,8 @@ TEST(Strtof, HalfwayPointsAndRandomTextLikeTheHost) {
     switch (i % 5) {
     case 0: { // a float printed with 1 to 12 digits
       float f = floatOf(random());
-      std::snprintf(text, sizeof text, "%.*g", static_cast<int>(random() % 12) + 1,
-                    f);
+      std::snprintf(text, sizeof text, "%.*g",
+                    static_cast<int>(random() % 12) + 1, f);
       break;
     }
     case 1: { // an exact halfway point, or just below or above it
@@ -429,8 +433,7 @@ TEST(OtherFloatFunctions, AgreeWithTheHost) {
     ASSERT_TRUE(sameFloat(trax_c_scalblnf(x, n), std::scalbln(x, n)));
     ASSERT_EQ(trax_c___fpclassifyf(x), std::fpclassify(x));
     if (std::isfinite(x) && x != 0.0f)
-      ASSERT_EQ(trax_c_significandf(x),
-                std::scalbn(x, -std::ilogb(x)));
+      ASSERT_EQ(trax_c_significandf(x), std::scalbn(x, -std::ilogb(x)));
   }
   float s = 0, c = 0;
   trax_c_sincosf(0.7f, &s, &c);
