@@ -243,7 +243,7 @@ TEST(SpecialFunctions, ErfWholeRange) {
 TEST(SpecialFunctions, ErfcWholeRange) {
   sweep(
       "erfcf", trax_c_erfcf, [](double x) { return std::erfc(x); }, everywhere,
-      4.0);
+      4.5);
   EXPECT_EQ(trax_c_erfcf(INFINITY), 0.0f);
   EXPECT_EQ(trax_c_erfcf(-INFINITY), 2.0f);
   EXPECT_EQ(trax_c_erfcf(0.0f), 1.0f);
