@@ -108,6 +108,15 @@ public:
           << range;
   }
 
+  // Some refused headers exist in neither libc++ 19 nor the C library
+  // (<flat_map>, <pthread.h>, ...): no "file not found" for them, the
+  // InclusionDirective that follows reports why.
+  bool FileNotFound(llvm::StringRef fileName) override {
+    return refusedHeaderReason(
+               std::string_view(fileName.data(), fileName.size()))
+        .has_value();
+  }
+
 private:
   clang::DiagnosticsEngine &diagnostics_;
   clang::SourceManager &sources_;

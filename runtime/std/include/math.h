@@ -37,3 +37,22 @@
 #define M_2_SQRTPI 1.12837916709551257390f
 #define M_SQRT2 1.41421356237309504880f
 #define M_SQRT1_2 0.70710678118654752440f
+
+// C's classification macros without the C library's casts to double and long
+// double (each would be a TRaX-rule error in the user's code): clang's
+// type-generic builtins. (C++ gets libc++'s overloads.)
+#ifndef __cplusplus
+#undef isnan
+#undef isinf
+#undef isfinite
+#undef isnormal
+#undef signbit
+#undef fpclassify
+#define isnan(x) __builtin_isnan(x)
+#define isinf(x) __builtin_isinf(x)
+#define isfinite(x) __builtin_isfinite(x)
+#define isnormal(x) __builtin_isnormal(x)
+#define signbit(x) __builtin_signbit(x)
+#define fpclassify(x)                                                          \
+  __builtin_fpclassify(FP_NAN, FP_INFINITE, FP_NORMAL, FP_SUBNORMAL, FP_ZERO, x)
+#endif

@@ -37,6 +37,10 @@ void trax_main(void) {
   printf("%d%d%d%d%d %ld %d\n", v[0], v[1], v[2], v[3], v[4], strtol("-17", 0, 10),
          (int)(sqrtf(2.0f) * 1000.0f));
   // CHECK-NEXT: 12345 -17 1414
+  float inf = 1.0f / 0.0f, nan = inf - inf, small = 1e-40f;
+  printf("classify %d %d %d %d %d %d\n", isnan(nan), isinf(inf) != 0, isfinite(small),
+         isnormal(small), signbit(-small) != 0, fpclassify(small) == FP_SUBNORMAL);
+  // CHECK-NEXT: classify 1 1 1 0 1 1
   putchar('#');
   putchar('\n');
   // CHECK-NEXT: #

@@ -12,6 +12,9 @@
 // RUN: not trax-cc -fsyntax-only -DWHICH=9 %s 2>&1 | FileCheck %s --check-prefix=GLMSTRING
 // RUN: not trax-cc -O2 -DWHICH=1 %s -o %t 2>&1 | FileCheck %s --check-prefix=VECTOR
 // RUN: not trax-cc --host -DWHICH=3 %s -o %t 2>&1 | FileCheck %s --check-prefix=IOSTREAM
+// Every entry of the table, each one compile:
+// RUN: %python %S/Inputs/every_refused_header.py trax-cc %trax_src/compiler/driver/RefusedHeaders.cpp %t.dir | FileCheck %s --check-prefix=EVERY
+// EVERY: refused headers checked, 0 failures
 // Allowed: <functional> includes parts of <memory> and <exception> internally.
 // RUN: trax-cc -fsyntax-only -DWHICH=0 %s
 // REQUIRES: trax-cc
