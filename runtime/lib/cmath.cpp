@@ -7,6 +7,7 @@
 // libraries). The double functions are not here: using one is a TRaX-rule
 // error at the user's line.
 #include "trax/math.hpp"
+#include "FloatBits.h"
 
 #ifdef TRAX_RUNTIME_TEST_NAMES // tests/runtime: beside the host's own functions
 #define TRAX_C_FUNCTION(result, cname, parameters)                             \
@@ -19,14 +20,8 @@
 
 namespace {
 
-TRAX_ALWAYS_INLINE unsigned bitsOf(float x) {
-  return __builtin_bit_cast(unsigned, x);
-}
-TRAX_ALWAYS_INLINE float floatOf(unsigned b) {
-  return __builtin_bit_cast(float, b);
-}
-TRAX_ALWAYS_INLINE bool isNaN(float x) { return x != x; }
-constexpr float floatInfinity = __builtin_inff();
+using namespace trax::floatbits;
+
 
 // Rounds to an integer-valued float, ties to even (the current and only
 // rounding mode, so rint and nearbyint too).

@@ -12,13 +12,15 @@
   extern "C" result trax_c_##cname parameters
 #endif
 
+#include "FloatBits.h"
+
 namespace {
+
+using namespace trax::floatbits;
 
 using u32 = unsigned;
 using u64 = unsigned long long;
 
-inline u32 bitsOf(float x) { return __builtin_bit_cast(u32, x); }
-inline float floatOf(u32 b) { return __builtin_bit_cast(float, b); }
 
 int leadingZeros64(u64 x) { // x != 0
   u32 high = static_cast<u32>(x >> 32);

@@ -4,18 +4,12 @@
 // with split constants), evaluate a short polynomial in float, rebuild the
 // result. Errors: docs/runtime.md.
 #include "trax/math.hpp"
+#include "FloatBits.h"
 
 namespace {
 
-TRAX_ALWAYS_INLINE unsigned bitsOf(float x) {
-  return __builtin_bit_cast(unsigned, x);
-}
-TRAX_ALWAYS_INLINE float floatOf(unsigned b) {
-  return __builtin_bit_cast(float, b);
-}
-TRAX_ALWAYS_INLINE bool isNaN(float x) { return x != x; }
-constexpr float floatInfinity = __builtin_inff();
-constexpr float quietNaN = __builtin_nanf("");
+using namespace trax::floatbits;
+
 
 // 2^k for k in [-126, 127], exactly.
 TRAX_ALWAYS_INLINE float powerOfTwo(int k) {

@@ -26,14 +26,14 @@ int signgam = 0;
 }
 #endif
 
+#include "FloatBits.h"
+
 namespace {
+
+using namespace trax::floatbits;
 
 using u32 = unsigned;
 
-inline u32 bitsOf(float x) { return __builtin_bit_cast(u32, x); }
-inline float floatOf(u32 b) { return __builtin_bit_cast(float, b); }
-inline bool isNaN(float x) { return x != x; }
-constexpr float floatInfinity = __builtin_inff();
 
 template <int N> float horner(const float (&c)[N], float t) {
   float r = c[N - 1];
