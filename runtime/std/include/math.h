@@ -38,6 +38,25 @@
 #define M_SQRT2 1.41421356237309504880f
 #define M_SQRT1_2 0.70710678118654752440f
 
+// Declared by the C library but not in the runtime (XSI Bessel functions): a
+// use is an error at the user's line rather than at link time.
+#define TRAX_UNAVAILABLE_MATH                                                  \
+  __attribute__((unavailable("not in the TRaX runtime (the XSI Bessel "        \
+                             "functions are not implemented)")))
+#ifdef __cplusplus
+extern "C" {
+#endif
+TRAX_UNAVAILABLE_MATH float j0f(float);
+TRAX_UNAVAILABLE_MATH float j1f(float);
+TRAX_UNAVAILABLE_MATH float jnf(int, float);
+TRAX_UNAVAILABLE_MATH float y0f(float);
+TRAX_UNAVAILABLE_MATH float y1f(float);
+TRAX_UNAVAILABLE_MATH float ynf(int, float);
+#ifdef __cplusplus
+}
+#endif
+#undef TRAX_UNAVAILABLE_MATH
+
 // C's classification macros without the C library's casts to double and long
 // double (each would be a TRaX-rule error in the user's code): clang's
 // type-generic builtins. (C++ gets libc++'s overloads.)
