@@ -5,7 +5,14 @@
 // declared, and any use is a TRaX-rule error at the user's line.
 #pragma push_macro("__riscv_flen")
 #undef __riscv_flen
+// picolibc's BSD infinity() and infinityf() would clash with the variable
+// programs name `infinity` (Ray Tracing in One Weekend's, say); glibc has no
+// such function. They stay reachable under these names.
+#define infinity __picolibc_infinity
+#define infinityf __picolibc_infinityf
 #include_next <math.h>
+#undef infinity
+#undef infinityf
 #pragma pop_macro("__riscv_flen")
 
 // The BSD/XSI constants course code uses (M_PI ...), whatever the language
