@@ -7,12 +7,14 @@
 #undef __riscv_flen
 // picolibc's BSD infinity() and infinityf() would clash with the variable
 // programs name `infinity` (Ray Tracing in One Weekend's, say); glibc has no
-// such function. They stay reachable under these names.
+// such function. Renamed while picolibc declares them: machine/math.h (ours,
+// which picolibc's math.h includes after its declarations) ends the renaming
+// before libc++ adds its overloads, which use numeric_limits<T>::infinity().
+#if defined(__riscv) && !defined(_MATH_H_)
 #define infinity __picolibc_infinity
 #define infinityf __picolibc_infinityf
+#endif
 #include_next <math.h>
-#undef infinity
-#undef infinityf
 #pragma pop_macro("__riscv_flen")
 
 // The BSD/XSI constants course code uses (M_PI ...), whatever the language
