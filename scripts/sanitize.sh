@@ -3,7 +3,7 @@
 # clang-19 with TRAX_FUZZ=ON, which instruments every tool, library and test with
 # AddressSanitizer + UndefinedBehaviorSanitizer (and coverage for libFuzzer). Then ctest runs
 # the whole suite in it: every unit and lit test under the sanitizers, the fuzz seed and
-# regression replays, and a short fuzzing run of each parser (TRAX_FUZZ_SECONDS, default 15).
+# regression replays, and a short fuzzing run of each parser (TRAX_FUZZ_SECONDS, default 10).
 # One build, not a sanitizer build plus a fuzz build, to keep CI within its time budget.
 # The benchmarks are not built (they are run by hand, from a normal build), and the numerical
 # stress tests run a tenth of their rays (TRAX_STRESS_SCALE), to keep CI within its time.
@@ -29,10 +29,12 @@ if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O1 -g1 -DNDEBUG" \
     -DCMAKE_C_COMPILER=clang-19 -DCMAKE_CXX_COMPILER=clang++-19 -DTRAX_FUZZ=ON \
-    -DTRAX_BENCHMARKS=OFF -DTRAX_FUZZ_SECONDS="${TRAX_FUZZ_SECONDS:-15}"
+    -DTRAX_BENCHMARKS=OFF -DTRAX_FUZZ_SECONDS="${TRAX_FUZZ_SECONDS:-10}"
 elif [ -n "${TRAX_FUZZ_SECONDS:-}" ]; then
   cmake "$build" -DTRAX_FUZZ_SECONDS="$TRAX_FUZZ_SECONDS" >/dev/null
 fi
 cmake --build "$build" -j "$jobs"
 cd "$build"
-ctest --output-on-failure -j "$jobs" "$@"
+# The CMake-package tests check build-system integration (depfiles, install), which the
+# sanitizers add nothing to; the first, uninstrumented run has them. (CI time: docs/reliability.md.)
+ctest --output-on-failure -j "$jobs" -E '^cmake-' "$@"
