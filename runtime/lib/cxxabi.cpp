@@ -72,9 +72,10 @@ void __traxrt_run_atexit() {
   }
 }
 
-// picolibc's assert(): file:line: function: Assertion `expr' failed.
-[[noreturn]] void __assert_func(const char *file, int line,
-                                const char *function, const char *expression) {
+// assert()'s report (runtime/std/include/assert.h traps after it, in the
+// user's code): file:line: function: Assertion `expr' failed.
+void __traxrt_assert_report(const char *file, int line, const char *function,
+                            const char *expression) {
   unsigned words[4] = {
       static_cast<unsigned>(reinterpret_cast<__UINTPTR_TYPE__>(file)),
       static_cast<unsigned>(line),
@@ -82,6 +83,12 @@ void __traxrt_run_atexit() {
           function ? function : "?")),
       static_cast<unsigned>(reinterpret_cast<__UINTPTR_TYPE__>(expression))};
   __trax_print("%s:%d: %s: Assertion `%s' failed.\n", words);
+}
+
+// picolibc's own assert() path (a program that calls __assert_func itself).
+[[noreturn]] void __assert_func(const char *file, int line,
+                                const char *function, const char *expression) {
+  __traxrt_assert_report(file, line, function, expression);
   __builtin_trap();
 }
 
