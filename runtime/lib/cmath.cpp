@@ -9,14 +9,7 @@
 #include "trax/math.hpp"
 #include "FloatBits.h"
 
-#ifdef TRAX_RUNTIME_TEST_NAMES // tests/runtime: beside the host's own functions
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters
-#else
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters __asm__(#cname);                 \
-  extern "C" result trax_c_##cname parameters
-#endif
+#include "CFunction.h"
 
 namespace {
 

@@ -7,9 +7,7 @@
 #include "trax/format_words.hpp"
 #include "trax/intrinsics.hpp"
 
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters __asm__(#cname);                 \
-  extern "C" result trax_c_##cname parameters
+#include "CFunction.h"
 
 namespace {
 int printString(const char *format, const char *s) {

@@ -4,9 +4,7 @@
 // reproduce, are in qsort.cpp and rand.cpp for both builds.
 #include "trax/intrinsics.hpp"
 
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters __asm__(#cname);                 \
-  extern "C" result trax_c_##cname parameters
+#include "CFunction.h"
 
 using size_t = __SIZE_TYPE__;
 struct div_t {

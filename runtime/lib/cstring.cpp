@@ -3,9 +3,7 @@
 // memory.cpp, where the backend finds them). --host builds use the host C
 // library's, which compute the same results. Exported under the C names by asm
 // labels, so no C header's declarations are needed here.
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters __asm__(#cname);                 \
-  extern "C" result trax_c_##cname parameters
+#include "CFunction.h"
 
 using size_t = __SIZE_TYPE__;
 

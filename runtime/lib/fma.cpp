@@ -3,14 +3,7 @@
 // reach it through compiler/driver/MathCalls.cpp; with -mfma they are the
 // fmadd instruction) and for --host builds. TRaX has no double, so the exact
 // sum is built in a 64-bit integer window.
-#ifdef TRAX_RUNTIME_TEST_NAMES // tests/runtime: beside the host's own fmaf
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters
-#else
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters __asm__(#cname);                 \
-  extern "C" result trax_c_##cname parameters
-#endif
+#include "CFunction.h"
 
 #include "FloatBits.h"
 

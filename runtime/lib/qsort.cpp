@@ -4,9 +4,7 @@
 // library's. An insertion sort below 12 elements, else a median-of-three
 // quicksort that recurses into the smaller part (stack depth log2 n: the TRaX
 // stack is a small local store) and swaps bytewise (no heap, no temporary).
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters __asm__(#cname);                 \
-  extern "C" result trax_c_##cname parameters
+#include "CFunction.h"
 
 using size_t = __SIZE_TYPE__;
 using Compare = int (*)(const void *, const void *);

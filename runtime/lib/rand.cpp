@@ -6,9 +6,7 @@
 // Each thread has its own copy of this state (globals live in the local store).
 #include "trax/intrinsics.hpp"
 
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters __asm__(#cname);                 \
-  extern "C" result trax_c_##cname parameters
+#include "CFunction.h"
 
 // --host: one state per host thread (the host runtime's threads stand for TRaX
 // threads; docs/runtime.md "Standard library" says what that means for srand).

@@ -7,14 +7,7 @@
 // tests/runtime/SpecialMathTest.cpp.
 #include "trax/math.hpp"
 
-#ifdef TRAX_RUNTIME_TEST_NAMES // tests/runtime: beside the host's own functions
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters
-#else
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters __asm__(#cname);                 \
-  extern "C" result trax_c_##cname parameters
-#endif
+#include "CFunction.h"
 
 // lgammaf's sign of gamma (POSIX). Each TRaX thread has its own copy of the
 // globals; --host programs read the host C library's.

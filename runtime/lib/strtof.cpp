@@ -6,14 +6,7 @@
 // nothing else reported. --host builds use the host C library's strtof, which
 // rounds correctly too. atof returns double, so calling it is a TRaX-rule
 // error at the user's line.
-#ifdef TRAX_RUNTIME_TEST_NAMES // tests/runtime: beside the host's own strtof
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters
-#else
-#define TRAX_C_FUNCTION(result, cname, parameters)                             \
-  extern "C" result trax_c_##cname parameters __asm__(#cname);                 \
-  extern "C" result trax_c_##cname parameters
-#endif
+#include "CFunction.h"
 
 namespace {
 
